@@ -1,0 +1,84 @@
+"""The framebuffer: colour and depth in tiles, resolved to images on read.
+
+Storage is tiled so that one raster thread owns one tile and its pixels are
+contiguous: ``color`` and ``depth`` have shape ``(tiles_y, tiles_x, 4096)``,
+a 64x64 tile being 8x8 blocks of 8x8 pixels, block-major
+(``index = (block_y * 8 + block_x) * 64 + pixel_y * 8 + pixel_x``).  Tile row
+0 is the bottom of the window (GL's origin); ``read_color``/``read_depth``
+give top-down images, ``read_color(bottom_up=True)`` GL's row order.
+
+Colour is RGBA8 packed little-endian into ``uint32`` (viewed as bytes it reads
+R, G, B, A).  Depth is ``float32`` window depth in [0, 1].
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from kernels.layout import BLOCK, TILE, TILE_PIXELS
+from kernels import resolve as _resolve
+
+MAX_SIZE = 16384
+
+
+def _check_size(name: str, value) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
+    if not 1 <= value <= MAX_SIZE:
+        raise ValueError(f"{name} must be between 1 and {MAX_SIZE}, got {value}")
+    return int(value)
+
+
+def pack_rgba8(rgba) -> np.uint32:
+    """Pack a float RGBA colour to RGBA8 with GL's round(clamp(c) * 255)."""
+    c = np.clip(np.asarray(rgba, dtype=np.float64), 0.0, 1.0)
+    b = np.floor(c * 255.0 + 0.5).astype(np.uint32)
+    return np.uint32(b[0] | (b[1] << 8) | (b[2] << 16) | (b[3] << 24))
+
+
+class Framebuffer:
+    """An RGBA8 colour buffer and a float32 depth buffer of ``width`` x ``height``."""
+
+    def __init__(self, width: int, height: int):
+        self.width = _check_size("width", width)
+        self.height = _check_size("height", height)
+        self.tiles_x = -(-self.width // TILE)
+        self.tiles_y = -(-self.height // TILE)
+        shape = (self.tiles_y, self.tiles_x, TILE_PIXELS)
+        self.color = np.zeros(shape, dtype=np.uint32)
+        self.depth = np.ones(shape, dtype=np.float32)
+
+    def clear(self, color=None, depth=None, rect=None) -> None:
+        """Set colour (RGBA floats) and/or depth in ``rect`` (x, y, w, h; whole buffer if None)."""
+        if rect is None:
+            x0, y0, x1, y1 = 0, 0, self.width, self.height
+        else:
+            x, y, w, h = (int(v) for v in rect)
+            x0, y0 = max(x, 0), max(y, 0)
+            x1, y1 = min(x + w, self.width), min(y + h, self.height)
+            if x1 <= x0 or y1 <= y0:
+                return
+        whole = (x0, y0, x1, y1) == (0, 0, self.width, self.height)
+        if color is not None:
+            value = pack_rgba8(color)
+            if whole:
+                self.color.fill(value)
+            else:
+                _resolve.fill_rect_u32(self.color, x0, y0, x1, y1, value)
+        if depth is not None:
+            d = np.float32(min(max(float(depth), 0.0), 1.0))
+            if whole:
+                self.depth.fill(d)
+            else:
+                _resolve.fill_rect_f32(self.depth, x0, y0, x1, y1, d)
+
+    def read_color(self, bottom_up: bool = False) -> np.ndarray:
+        """Colour as an (H, W, 4) uint8 array, top-down unless ``bottom_up``."""
+        img = _resolve.untile_u32(self.color, self.width, self.height)
+        img = img.view(np.uint8).reshape(self.height, self.width, 4)
+        return img if bottom_up else img[::-1].copy()
+
+    def read_depth(self, bottom_up: bool = False) -> np.ndarray:
+        """Window depth as an (H, W) float32 array, top-down unless ``bottom_up``."""
+        img = _resolve.untile_f32(self.depth, self.width, self.height)
+        return img if bottom_up else img[::-1].copy()
