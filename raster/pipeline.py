@@ -4,13 +4,211 @@
 triangles into a ``Framebuffer`` with a ``DrawState``:
 
 - ``positions``: (N, 4) float64 object-space homogeneous positions
-  (a (N, 3) array is taken as w = 1);
-- ``triangles``: (M, 3) integer vertex indices, in submission order;
-- ``colors``: (N, 4) float32 RGBA per vertex, or None for ``state.color``.
+  (an (N, 3) array is taken as w = 1);
+- ``triangles``: (M, 3) integer vertex indices, in submission order; the
+  third vertex of each is the provoking vertex (GL's last vertex) for flat
+  shading;
+- ``colors``: (N, 4) float RGBA per vertex, or None for ``state.color``.
+
+Each stage is a function from arrays to arrays; the kernels live in
+``kernels/`` and see only those arrays.  Callers (the scene API and
+``raster.gl``) validate user input; ``draw`` checks shapes, dtypes and index
+ranges again because nothing may reach a kernel unchecked.
 """
 
 from __future__ import annotations
 
+from typing import NamedTuple
 
-def draw(fb, state, positions, triangles, colors=None):
-    raise NotImplementedError("pipeline.draw lands with the kernels")
+import numpy as np
+
+from kernels import binning, key as K, raster as raster_kernel, setup as setup_kernel, vertex
+from kernels.layout import TILE
+
+from .framebuffer import Framebuffer
+from .state import DrawState
+
+# Window coordinates stay within +-2**16 pixels after clipping to the guard
+# band, which is what keeps setup's fixed-point arithmetic exact (kernels.setup).
+GUARD_PIXELS = float(1 << 16)
+
+_CULL = {None: setup_kernel.CULL_NONE, "back": setup_kernel.CULL_BACK,
+         "front": setup_kernel.CULL_FRONT, "front_and_back": setup_kernel.CULL_BOTH}
+
+
+class Setup(NamedTuple):
+    """Setup's output: one row per triangle, contiguous arrays."""
+
+    valid: np.ndarray  # (T,) uint8: drawn at all
+    front: np.ndarray  # (T,) uint8: front-facing
+    bbox: np.ndarray  # (T, 4) int64 pixel box x0, y0, x1, y1 (inclusive), clipped to the draw rect
+    edges: np.ndarray  # (T, 9) int64 A, B, C of the three edge functions over pixel coordinates
+    zplane: np.ndarray  # (T, 3) float64 window depth plane over pixel coordinates
+    bary: np.ndarray  # (T, 9) float64 planes 1/w, lambda1/w1, lambda2/w2
+    attr: np.ndarray  # (T, 3, 4) float32 colour at vertex 0 and differences to vertices 1 and 2
+    flat_color: np.ndarray  # (T,) uint32 packed colour of the provoking vertex
+
+
+def window_transform(viewport, depth_range) -> np.ndarray:
+    """(x0, sx, y0, sy, z0, sz) with x_w = x0 + sx * x_ndc and likewise for y and z."""
+    x, y, w, h = viewport
+    n, f = (min(max(float(v), 0.0), 1.0) for v in depth_range)
+    return np.array([x + w / 2.0, w / 2.0, y + h / 2.0, h / 2.0, (n + f) / 2.0, (f - n) / 2.0])
+
+
+def guard_band(viewport) -> np.ndarray:
+    """Guard-band half-extents in NDC that keep window x, y within +-GUARD_PIXELS."""
+    x, y, w, h = viewport
+    cx, cy = abs(x + w / 2.0), abs(y + h / 2.0)
+    return np.array([max(1.0, (GUARD_PIXELS - cx) / (w / 2.0)), max(1.0, (GUARD_PIXELS - cy) / (h / 2.0))])
+
+
+def draw_rect(fb: Framebuffer, state: DrawState):
+    """Pixels a draw may touch: framebuffer, viewport and scissor intersected."""
+    vx, vy, vw, vh = state.viewport
+    x0, y0, x1, y1 = max(vx, 0), max(vy, 0), min(vx + vw, fb.width), min(vy + vh, fb.height)
+    if state.scissor is not None:
+        sx, sy, sw, sh = state.scissor
+        x0, y0, x1, y1 = max(x0, sx), max(y0, sy), min(x1, sx + sw), min(y1, sy + sh)
+    return np.array([x0, y0, x1, y1], dtype=np.int64)
+
+
+def feature_key(state: DrawState, smooth: bool, perspective: bool) -> int:
+    key = 0
+    if state.depth_test:
+        key |= K.DEPTH_TEST | (K.DEPTH_FUNCS.index(state.depth_func) << K.DEPTH_FUNC_SHIFT)
+        if state.depth_write:
+            key |= K.DEPTH_WRITE
+    if smooth:
+        key |= K.INTERP_COLOR
+    if perspective:
+        key |= K.PERSPECTIVE
+    return key
+
+
+def _positions(positions) -> np.ndarray:
+    pos = np.asarray(positions, dtype=np.float64)
+    if pos.ndim != 2 or pos.shape[1] not in (3, 4):
+        raise ValueError(f"positions must have shape (N, 3) or (N, 4), got {pos.shape}")
+    if pos.shape[1] == 3:
+        pos = np.concatenate([pos, np.ones((len(pos), 1))], axis=1)
+    return np.ascontiguousarray(pos)
+
+
+def _triangles(triangles, n: int) -> np.ndarray:
+    tris = np.asarray(triangles)
+    if tris.size == 0:
+        return np.zeros((0, 3), dtype=np.int64)
+    if tris.ndim != 2 or tris.shape[1] != 3:
+        raise ValueError(f"triangles must have shape (M, 3), got {tris.shape}")
+    if not np.issubdtype(tris.dtype, np.integer):
+        raise TypeError(f"triangles must be integers, got {tris.dtype}")
+    tris = np.ascontiguousarray(tris, dtype=np.int64)
+    lo, hi = tris.min(), tris.max()
+    if lo < 0 or hi >= n:
+        bad = int(np.flatnonzero(((tris < 0) | (tris >= n)).any(axis=1))[0])
+        raise ValueError(f"triangles row {bad} has an index outside [0, {n}): {tris[bad].tolist()}")
+    return tris
+
+
+def _colors(colors, n: int, state: DrawState):
+    if colors is None:
+        c = np.clip(np.asarray(state.color, dtype=np.float32), 0.0, 1.0)
+        return np.ascontiguousarray(np.broadcast_to(c, (n, 4))), False
+    c = np.asarray(colors, dtype=np.float32)
+    if c.shape != (n, 4):
+        raise ValueError(f"colors must have shape ({n}, 4), got {c.shape}")
+    # GL clamps colours to [0, 1] before rasterization.
+    return np.ascontiguousarray(np.clip(c, 0.0, 1.0)), True
+
+
+def _is_affine(state: DrawState, pos: np.ndarray) -> bool:
+    """Whether every vertex ends with w == 1 so 1/w needs no interpolation."""
+    last = np.array([0.0, 0.0, 0.0, 1.0])
+    return (np.array_equal(state.clip_from_eye[3], last) and np.array_equal(state.eye_from_object[3], last)
+            and bool(np.all(pos[:, 3] == 1.0)))
+
+
+def transform_vertices(pos, state: DrawState):
+    n = len(pos)
+    pos_clip = np.empty((n, 4))
+    pos_window = np.empty((n, 4))
+    codes = np.empty(n, dtype=np.uint16)
+    window = window_transform(state.viewport, state.depth_range)
+    guard = guard_band(state.viewport)
+    vertex.transform(pos, np.ascontiguousarray(state.eye_from_object, dtype=np.float64),
+                     np.ascontiguousarray(state.clip_from_eye, dtype=np.float64),
+                     window, guard, pos_clip, pos_window, codes)
+    return pos_clip, pos_window, codes, window, guard
+
+
+def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
+    """Replace straddling triangles by their clipped fans, in submission order.
+
+    Returns (triangles, provoking, skip, pos_window, colors) for setup.
+    """
+    cls = np.empty(len(tris), dtype=np.uint8)
+    vertex.classify(tris, codes, cls)
+    straddlers = np.flatnonzero(cls == vertex.CLIP)
+    skip = cls == vertex.REJECT
+    if len(straddlers) == 0:
+        return tris, tris[:, 2], skip.view(np.uint8), pos_window, colors
+    from .clip import clip_triangles
+
+    clipped = clip_triangles(pos_clip, colors, tris[straddlers], guard=tuple(guard))
+    n = len(pos_window)
+    new_window = np.empty((len(clipped.positions), 4))
+    vertex.window_from_clip(np.ascontiguousarray(clipped.positions), window, new_window)
+    pos_window = np.concatenate([pos_window, new_window])
+    colors = np.concatenate([colors, np.asarray(clipped.attrs, dtype=np.float32)])
+    keep = np.flatnonzero(cls != vertex.CLIP)
+    source = straddlers[clipped.source]
+    # Fans go where their source triangle stood: np.insert keeps both orders.
+    at = np.searchsorted(keep, source)
+    out_tris = np.insert(tris[keep], at, clipped.triangles + n, axis=0)
+    provoking = np.insert(tris[keep, 2], at, tris[source, 2])
+    out_skip = np.insert(skip[keep], at, False)
+    return (np.ascontiguousarray(out_tris), np.ascontiguousarray(provoking),
+            out_skip.view(np.uint8), pos_window, colors)
+
+
+def setup_triangles(tris, provoking, skip, pos_window, colors, rect, state, perspective) -> Setup:
+    t = len(tris)
+    out = Setup(
+        valid=np.empty(t, dtype=np.uint8),
+        front=np.empty(t, dtype=np.uint8),
+        bbox=np.empty((t, 4), dtype=np.int64),
+        edges=np.empty((t, 9), dtype=np.int64),
+        zplane=np.empty((t, 3)),
+        bary=np.empty((t, 9)),
+        attr=np.empty((t, 3, 4), dtype=np.float32),
+        flat_color=np.empty(t, dtype=np.uint32),
+    )
+    setup_kernel.setup(tris, provoking, skip, pos_window, colors, rect, _CULL[state.cull_face],
+                       state.front_face == "ccw", perspective, *out)
+    return out
+
+
+def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None) -> None:
+    """Render one batch of triangles into ``fb`` (see the module docstring)."""
+    state.validate()
+    pos = _positions(positions)
+    tris = _triangles(triangles, len(pos))
+    if len(tris) == 0:
+        return
+    cols, per_vertex = _colors(colors, len(pos), state)
+    rect = draw_rect(fb, state)
+    if rect[0] >= rect[2] or rect[1] >= rect[3]:
+        return
+    pos_clip, pos_window, codes, window, guard = transform_vertices(pos, state)
+    tris, provoking, skip, pos_window, cols = clip_stage(tris, pos_clip, pos_window, cols, codes, window, guard)
+    perspective = not _is_affine(state, pos)
+    smooth = per_vertex and state.shade_model == "smooth"
+    s = setup_triangles(tris, provoking, skip, pos_window, cols, rect, state, perspective)
+    tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
+    tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
+    if len(tiles) == 0:
+        return
+    key = feature_key(state, smooth, perspective)
+    raster_kernel.rasterize(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edges, s.zplane,
+                            s.bary, s.attr, s.flat_color, fb.color, fb.depth)

@@ -1,0 +1,68 @@
+"""Binning: each valid triangle into the list of every tile its box touches.
+
+Takes the per-triangle ``valid`` flags and pixel boxes from setup; gives
+``tile_start`` (tiles + 1) int64 and ``tile_tris`` int32 such that tile ``k``
+holds ``tile_tris[tile_start[k]:tile_start[k + 1]]``, in submission order.
+Parallel in two passes over contiguous chunks of triangles: count per
+(chunk, tile), then write at offsets from a scan, so order is kept without
+atomics.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+from .layout import TILE
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _count(valid, bbox, tiles_x, chunks, counts):
+    n = valid.shape[0]
+    for c in prange(chunks):
+        lo = n * c // chunks
+        hi = n * (c + 1) // chunks
+        row = counts[c]
+        for t in range(lo, hi):
+            if valid[t]:
+                tx0 = bbox[t, 0] // TILE
+                ty0 = bbox[t, 1] // TILE
+                tx1 = bbox[t, 2] // TILE
+                ty1 = bbox[t, 3] // TILE
+                for ty in range(ty0, ty1 + 1):
+                    for tx in range(tx0, tx1 + 1):
+                        row[ty * tiles_x + tx] += 1
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def _write(valid, bbox, tiles_x, chunks, offsets, tile_tris):
+    n = valid.shape[0]
+    for c in prange(chunks):
+        lo = n * c // chunks
+        hi = n * (c + 1) // chunks
+        at = offsets[c]
+        for t in range(lo, hi):
+            if valid[t]:
+                tx0 = bbox[t, 0] // TILE
+                ty0 = bbox[t, 1] // TILE
+                tx1 = bbox[t, 2] // TILE
+                ty1 = bbox[t, 3] // TILE
+                for ty in range(ty0, ty1 + 1):
+                    for tx in range(tx0, tx1 + 1):
+                        k = ty * tiles_x + tx
+                        tile_tris[at[k]] = t
+                        at[k] += 1
+
+
+def bin_triangles(valid, bbox, tiles_x, tiles_y, chunks=8):
+    """Return (tile_start, tile_tris) for the valid triangles."""
+    ntiles = tiles_x * tiles_y
+    chunks = max(1, min(chunks, valid.shape[0]))
+    counts = np.zeros((chunks, ntiles), dtype=np.int64)
+    _count(valid, bbox, tiles_x, chunks, counts)
+    per_tile = counts.sum(axis=0)
+    tile_start = np.zeros(ntiles + 1, dtype=np.int64)
+    np.cumsum(per_tile, out=tile_start[1:])
+    # Chunk c of tile k starts after the tile's start and the earlier chunks' counts.
+    offsets = tile_start[:-1][None, :] + np.cumsum(counts, axis=0) - counts
+    tile_tris = np.empty(int(tile_start[-1]), dtype=np.int32)
+    _write(valid, bbox, tiles_x, chunks, np.ascontiguousarray(offsets), tile_tris)
+    return tile_start, tile_tris

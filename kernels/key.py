@@ -1,0 +1,36 @@
+"""The feature set: the one contract between ``raster/`` and the kernels.
+
+A kernel variant is compiled for one integer key built from these bits; the
+raster kernel branches on ``key & BIT`` with the key a compile-time literal,
+so the pieces a scene does not use are folded away, not tested per pixel.
+Only what changes the code belongs here; everything else is a run-time
+argument.
+"""
+
+DEPTH_TEST = 1 << 0  # compare against the depth buffer (GL_DEPTH_TEST)
+DEPTH_WRITE = 1 << 1  # write depth where the test passes (GL_DEPTH_TEST and glDepthMask)
+INTERP_COLOR = 1 << 2  # Gouraud: interpolate vertex colours; otherwise one colour per triangle
+PERSPECTIVE = 1 << 3  # 1/w varies over a triangle: divide per pixel for perspective-correct attributes
+DEPTH_FUNC_SHIFT = 4  # three bits: the depth comparison, one of DEPTH_FUNCS
+DEPTH_FUNC_MASK = 7 << DEPTH_FUNC_SHIFT
+
+# The order matches GL's enums (GL_NEVER + i), so GL's value minus GL_NEVER is the code.
+NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
+DEPTH_FUNCS = ("never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always")
+
+
+def depth_func_of(key: int) -> int:
+    return (key >> DEPTH_FUNC_SHIFT) & 7
+
+
+def describe(key: int) -> str:
+    """A readable name for a key, for compile-time reports."""
+    parts = []
+    if key & DEPTH_TEST:
+        parts.append("depth-" + DEPTH_FUNCS[depth_func_of(key)])
+    if key & DEPTH_WRITE:
+        parts.append("zwrite")
+    parts.append("gouraud" if key & INTERP_COLOR else "flat")
+    if key & PERSPECTIVE:
+        parts.append("perspective")
+    return "+".join(parts)

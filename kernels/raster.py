@@ -1,0 +1,134 @@
+"""The raster kernel: a parallel loop over screen tiles, one thread per tile.
+
+Takes the binned triangles (``kernels.binning``), the setup rows
+(``kernels.setup``) and the tiled framebuffer (``kernels.layout``), and writes
+colour and depth in place.  Each tile is walked in 8x8 blocks: blocks outside
+a triangle are skipped by testing its edge functions at the block's corners,
+the others are drawn by ``_draw_block``, a 64-iteration loop kept in its own
+function so that LLVM vectorises it.
+
+The key (``kernels.key``) arrives as a compile-time literal: each branch on it
+folds away, so a variant contains only the pieces its scene uses.
+"""
+
+import numpy as np
+from numba import literally, njit, prange
+
+from . import key as K
+from .depth import depth_pass
+from .layout import BLOCK, BLOCKS_PER_TILE, TILE
+from .shade import pack
+
+
+@njit(cache=True, error_model="numpy")
+def _draw_block(key, ctile, dtile, base, e0, e1, e2, a0, a1, a2, b0, b1, b2,
+                lo_x, hi_x, lo_y, hi_y, z0, zx, zy, q0, qx, qy, s0, sx, sy, u0, ux, uy,
+                attr, flat):
+    func = (key >> K.DEPTH_FUNC_SHIFT) & 7
+    if key & K.INTERP_COLOR:
+        r0 = attr[0, 0]
+        r1 = attr[1, 0]
+        r2 = attr[2, 0]
+        g0 = attr[0, 1]
+        g1 = attr[1, 1]
+        g2 = attr[2, 1]
+        c0 = attr[0, 2]
+        c1 = attr[1, 2]
+        c2 = attr[2, 2]
+        al0 = attr[0, 3]
+        al1 = attr[1, 3]
+        al2 = attr[2, 3]
+    for j in range(BLOCK):
+        fj = np.float32(j)
+        for i in range(BLOCK):
+            fi = np.float32(i)
+            p = base + j * BLOCK + i
+            inside = ((e0 + a0 * i + b0 * j) | (e1 + a1 * i + b1 * j) | (e2 + a2 * i + b2 * j)) >= 0
+            inside = inside & (i >= lo_x) & (i <= hi_x) & (j >= lo_y) & (j <= hi_y)
+            z = min(max(z0 + zx * fi + zy * fj, np.float32(0.0)), np.float32(1.0))
+            stored = dtile[p]
+            if key & K.DEPTH_TEST:
+                ok = inside & depth_pass(func, z, stored)
+            else:
+                ok = inside
+            if key & K.DEPTH_WRITE:
+                dtile[p] = z if ok else stored
+            if key & K.INTERP_COLOR:
+                w1 = s0 + sx * fi + sy * fj
+                w2 = u0 + ux * fi + uy * fj
+                if key & K.PERSPECTIVE:
+                    inv_q = np.float32(1.0) / (q0 + qx * fi + qy * fj)
+                    w1 *= inv_q
+                    w2 *= inv_q
+                col = pack(r0 + w1 * r1 + w2 * r2, g0 + w1 * g1 + w2 * g2,
+                           c0 + w1 * c1 + w2 * c2, al0 + w1 * al1 + w2 * al2)
+            else:
+                col = flat
+            ctile[p] = col if ok else ctile[p]
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane, bary, attr,
+                 flat_color, color, depth):
+    for k in prange(tiles.shape[0]):
+        tile = tiles[k]
+        ty = tile // tiles_x
+        tx = tile - ty * tiles_x
+        ctile = color[ty, tx]
+        dtile = depth[ty, tx]
+        ox = tx * TILE
+        oy = ty * TILE
+        for n in range(tile_start[tile], tile_start[tile + 1]):
+            t = tile_tris[n]
+            x0 = max(bbox[t, 0] - ox, 0)
+            y0 = max(bbox[t, 1] - oy, 0)
+            x1 = min(bbox[t, 2] - ox, TILE - 1)
+            y1 = min(bbox[t, 3] - oy, TILE - 1)
+            a0 = edges[t, 0]
+            b0 = edges[t, 1]
+            c0 = edges[t, 2]
+            a1 = edges[t, 3]
+            b1 = edges[t, 4]
+            c1 = edges[t, 5]
+            a2 = edges[t, 6]
+            b2 = edges[t, 7]
+            c2 = edges[t, 8]
+            # An edge's largest value over a block is at the corner its gradient points to.
+            m0 = max(a0, 0) * (BLOCK - 1) + max(b0, 0) * (BLOCK - 1)
+            m1 = max(a1, 0) * (BLOCK - 1) + max(b1, 0) * (BLOCK - 1)
+            m2 = max(a2, 0) * (BLOCK - 1) + max(b2, 0) * (BLOCK - 1)
+            za = zplane[t, 0]
+            zb = zplane[t, 1]
+            zc = zplane[t, 2]
+            attr_t = attr[t]
+            flat = flat_color[t]
+            for by in range(y0 // BLOCK, y1 // BLOCK + 1):
+                py = oy + by * BLOCK
+                for bx in range(x0 // BLOCK, x1 // BLOCK + 1):
+                    px = ox + bx * BLOCK
+                    e0 = a0 * px + b0 * py + c0
+                    e1 = a1 * px + b1 * py + c1
+                    e2 = a2 * px + b2 * py + c2
+                    if e0 + m0 < 0 or e1 + m1 < 0 or e2 + m2 < 0:
+                        continue
+                    z0 = np.float32(za * px + zb * py + zc)
+                    q0 = np.float32(bary[t, 0] * px + bary[t, 1] * py + bary[t, 2])
+                    s0 = np.float32(bary[t, 3] * px + bary[t, 4] * py + bary[t, 5])
+                    u0 = np.float32(bary[t, 6] * px + bary[t, 7] * py + bary[t, 8])
+                    _draw_block(key, ctile, dtile, (by * BLOCKS_PER_TILE + bx) * BLOCK * BLOCK,
+                                e0, e1, e2, a0, a1, a2, b0, b1, b2,
+                                x0 - bx * BLOCK, x1 - bx * BLOCK, y0 - by * BLOCK, y1 - by * BLOCK,
+                                z0, np.float32(za), np.float32(zb),
+                                q0, np.float32(bary[t, 0]), np.float32(bary[t, 1]),
+                                s0, np.float32(bary[t, 3]), np.float32(bary[t, 4]),
+                                u0, np.float32(bary[t, 6]), np.float32(bary[t, 7]),
+                                attr_t, flat)
+
+
+@njit(cache=True)
+def rasterize(key, tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane, bary, attr,
+              flat_color, color, depth):
+    """Entry point: hands ``key`` on as a literal, so each key is its own cached variant."""
+    raster_tiles(literally(key), tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane, bary,
+                 attr, flat_color, color, depth)
+

@@ -1,0 +1,166 @@
+"""Triangle setup: fixed point, facing and culling, edge functions, planes.
+
+Takes window positions (V, 4) float64 ``(x, y, z, 1/w)``, triangles (T, 3)
+int64, per-triangle provoking vertices and a skip flag; gives one row per
+triangle of the arrays in ``Setup`` (see ``raster.pipeline``), everything the
+raster kernel evaluates, so it never rediscovers geometry.
+
+Conventions fixed here:
+
+- Window coordinates snap to fixed point with ``SUBPIXEL_BITS = 8`` (1/256
+  pixel), rounding to nearest.  The guard band keeps |x|, |y| below 2**16
+  pixels, so fixed coordinates fit 25 bits, edge coefficients 26 and an edge
+  value at a pixel 50: exact in int64 (and even in float64).
+- Pixel centres are at half-integers: pixel (x, y) is sampled at fixed
+  ``(256 x + 128, 256 y + 128)``.  The window origin is bottom-left (GL).
+- Each triangle is put in counter-clockwise order (positive area, y up), so
+  the inside is where all three edge functions are >= 0.
+- Fill convention: a centre exactly on an edge belongs to the triangle if the
+  edge is a top or left edge in the window seen with y up: a left edge runs
+  downward (dy < 0), a top edge is horizontal and runs leftward (dy == 0,
+  dx < 0) in counter-clockwise order.  Other edges have their constant
+  lowered by one, which turns ``>= 0`` into ``> 0`` on them.  Two triangles
+  sharing an edge see it with opposite directions, so exactly one owns it.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+SUBPIXEL_BITS = 8
+ONE = 1 << SUBPIXEL_BITS
+HALF = ONE >> 1
+
+CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
+
+
+@njit(inline="always")
+def _snap(v):
+    return np.int64(np.floor(v * ONE + 0.5))
+
+
+@njit(inline="always")
+def _edge(xa, ya, xb, yb, edges, t, k):
+    """Edge a->b as E(x, y) = A x + B y + C over integer pixel coordinates."""
+    a = ya - yb
+    b = xb - xa
+    c = -(a * xa + b * ya)
+    # At the centre of pixel (x, y): A (256 x + 128) + B (256 y + 128) + C.
+    c += (a + b) * HALF
+    dy = yb - ya
+    dx = xb - xa
+    if not (dy < 0 or (dy == 0 and dx < 0)):
+        c -= 1
+    edges[t, 3 * k + 0] = a * ONE
+    edges[t, 3 * k + 1] = b * ONE
+    edges[t, 3 * k + 2] = c
+
+
+@njit(inline="always")
+def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
+    """Plane v(x, y) = a x + b y + c through three values at pixel-space points.
+
+    Stored for evaluation at integer pixel coordinates (the centre offset is
+    folded into c).  float64 so that extreme depth ranges keep what float32
+    storage allows.
+    """
+    d1 = v1 - v0
+    d2 = v2 - v0
+    a = (d1 * (y2 - y0) - d2 * (y1 - y0)) * inv_area
+    b = (d2 * (x1 - x0) - d1 * (x2 - x0)) * inv_area
+    out[t, 3 * k + 0] = a
+    out[t, 3 * k + 1] = b
+    out[t, 3 * k + 2] = v0 - a * (x0 - 0.5) - b * (y0 - 0.5)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def setup(triangles, provoking, skip, pos_window, colors, rect, cull, front_ccw, perspective,
+          valid, front, bbox, edges, zplane, bary, attr, flat_color):
+    """One row per triangle; ``valid[t] = 0`` for skipped, culled, empty ones.
+
+    ``rect`` = (x0, y0, x1, y1) pixel bounds (inclusive-exclusive) of what may
+    be drawn: framebuffer, viewport and scissor intersected.  ``colors`` is
+    (V, 4) float32 clamped to [0, 1].  ``bary`` holds three planes: 1/w
+    (constant 1 if not ``perspective``) and lambda_1/w_1, lambda_2/w_2, whose
+    ratios to the first are the perspective-correct barycentrics.
+    """
+    for t in prange(triangles.shape[0]):
+        valid[t] = 0
+        if skip[t]:
+            continue
+        i0 = triangles[t, 0]
+        i1 = triangles[t, 1]
+        i2 = triangles[t, 2]
+        fx0 = pos_window[i0, 0]
+        fy0 = pos_window[i0, 1]
+        fx1 = pos_window[i1, 0]
+        fy1 = pos_window[i1, 1]
+        fx2 = pos_window[i2, 0]
+        fy2 = pos_window[i2, 1]
+        if not (np.isfinite(fx0) and np.isfinite(fy0) and np.isfinite(fx1)
+                and np.isfinite(fy1) and np.isfinite(fx2) and np.isfinite(fy2)):
+            continue
+        x0 = _snap(fx0)
+        y0 = _snap(fy0)
+        x1 = _snap(fx1)
+        y1 = _snap(fy1)
+        x2 = _snap(fx2)
+        y2 = _snap(fy2)
+        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        if area == 0:
+            continue
+        is_front = (area > 0) == front_ccw
+        if cull == CULL_BOTH or (cull == CULL_BACK and not is_front) or (cull == CULL_FRONT and is_front):
+            continue
+        if area < 0:  # make it counter-clockwise; attributes follow the vertices
+            i1, i2 = i2, i1
+            x1, x2 = x2, x1
+            y1, y2 = y2, y1
+            area = -area
+        # Pixels whose centres may be inside: ceil((min - 128) / 256) .. floor((max - 128) / 256).
+        bx0 = max((min(x0, x1, x2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[0])
+        by0 = max((min(y0, y1, y2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[1])
+        bx1 = min((max(x0, x1, x2) - HALF) >> SUBPIXEL_BITS, rect[2] - 1)
+        by1 = min((max(y0, y1, y2) - HALF) >> SUBPIXEL_BITS, rect[3] - 1)
+        if bx0 > bx1 or by0 > by1:
+            continue
+        valid[t] = 1
+        front[t] = is_front
+        bbox[t, 0] = bx0
+        bbox[t, 1] = by0
+        bbox[t, 2] = bx1
+        bbox[t, 3] = by1
+        _edge(x1, y1, x2, y2, edges, t, 0)  # opposite vertex 0: lambda_0
+        _edge(x2, y2, x0, y0, edges, t, 1)  # opposite vertex 1: lambda_1
+        _edge(x0, y0, x1, y1, edges, t, 2)  # opposite vertex 2: lambda_2
+        # Planes are set up from the snapped positions, in pixels.
+        px0 = x0 / ONE
+        py0 = y0 / ONE
+        px1 = x1 / ONE
+        py1 = y1 / ONE
+        px2 = x2 / ONE
+        py2 = y2 / ONE
+        inv_area = ONE * ONE / area
+        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2],
+               px0, py0, px1, py1, px2, py2, inv_area, zplane, t, 0)
+        if perspective:
+            q0 = pos_window[i0, 3]
+            q1 = pos_window[i1, 3]
+            q2 = pos_window[i2, 3]
+        else:
+            q0 = 1.0
+            q1 = 1.0
+            q2 = 1.0
+        _plane(q0, q1, q2, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 0)
+        _plane(0.0, q1, 0.0, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 1)
+        _plane(0.0, 0.0, q2, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 2)
+        for c in range(attr.shape[2]):
+            a0 = colors[i0, c]
+            attr[t, 0, c] = a0
+            attr[t, 1, c] = colors[i1, c] - a0
+            attr[t, 2, c] = colors[i2, c] - a0
+        p = provoking[t]
+        r = np.uint32(np.floor(colors[p, 0] * 255.0 + 0.5))
+        g = np.uint32(np.floor(colors[p, 1] * 255.0 + 0.5))
+        b = np.uint32(np.floor(colors[p, 2] * 255.0 + 0.5))
+        a = np.uint32(np.floor(colors[p, 3] * 255.0 + 0.5))
+        flat_color[t] = r | (g << 8) | (b << 16) | (a << 24)

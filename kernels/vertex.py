@@ -1,0 +1,117 @@
+"""The vertex stage: object to eye to clip space, outcodes, window coordinates.
+
+Takes (N, 4) float64 object-space positions and the (4, 4) float64 matrices
+``eye_from_object`` and ``clip_from_eye``; gives per vertex the (N, 4) float64
+clip position, (N, 4) float64 window position ``(x, y, z, 1/w)`` and a
+uint16 outcode.  One parallel pass over the vertices.
+
+Outcode bits (the same values as ``raster.clip``): the six planes of the view
+volume (for trivial rejection), the four planes of the guard band (x and y
+beyond ``guard * w``), and ``w < W_EPSILON``; only triangles touching the
+latter seven are clipped, the viewport edges are left to the rasterizer's
+bounding boxes.
+"""
+
+import numpy as np
+from numba import njit, prange
+
+LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
+GUARD_LEFT, GUARD_RIGHT, GUARD_BOTTOM, GUARD_TOP, W_MIN = 64, 128, 256, 512, 1024
+REJECT_MASK = LEFT | RIGHT | BOTTOM | TOP | NEAR | FAR
+CLIP_MASK = NEAR | FAR | GUARD_LEFT | GUARD_RIGHT | GUARD_BOTTOM | GUARD_TOP | W_MIN
+W_EPSILON = 1e-300  # see raster.clip: only w == 0 needs guarding; the near plane keeps w > 0
+
+INSIDE, REJECT, CLIP = 0, 1, 2
+
+
+@njit(inline="always")
+def outcode(x, y, z, w, gx, gy):
+    c = 0
+    if x < -w:
+        c |= LEFT
+    if x > w:
+        c |= RIGHT
+    if y < -w:
+        c |= BOTTOM
+    if y > w:
+        c |= TOP
+    if z < -w:
+        c |= NEAR
+    if z > w:
+        c |= FAR
+    if x < -gx * w:
+        c |= GUARD_LEFT
+    if x > gx * w:
+        c |= GUARD_RIGHT
+    if y < -gy * w:
+        c |= GUARD_BOTTOM
+    if y > gy * w:
+        c |= GUARD_TOP
+    if not w >= W_EPSILON:  # also catches NaN
+        c |= W_MIN
+    return c
+
+
+@njit(inline="always")
+def window_of(x, y, z, w, window, out, i):
+    """Perspective divide, viewport and depth range; garbage-free for w <= 0."""
+    if w >= W_EPSILON:
+        q = 1.0 / w
+        out[i, 0] = window[0] + window[1] * (x * q)
+        out[i, 1] = window[2] + window[3] * (y * q)
+        out[i, 2] = window[4] + window[5] * (z * q)
+        out[i, 3] = q
+    else:
+        out[i, 0] = 0.0
+        out[i, 1] = 0.0
+        out[i, 2] = 0.0
+        out[i, 3] = 0.0
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def transform(pos_object, eye_from_object, clip_from_eye, window, guard, pos_clip, pos_window, codes):
+    """``window`` is (x0, sx, y0, sy, z0, sz): x_w = x0 + sx * x_ndc, etc."""
+    m = eye_from_object
+    p = clip_from_eye
+    gx = guard[0]
+    gy = guard[1]
+    for i in prange(pos_object.shape[0]):
+        ox = pos_object[i, 0]
+        oy = pos_object[i, 1]
+        oz = pos_object[i, 2]
+        ow = pos_object[i, 3]
+        ex = m[0, 0] * ox + m[0, 1] * oy + m[0, 2] * oz + m[0, 3] * ow
+        ey = m[1, 0] * ox + m[1, 1] * oy + m[1, 2] * oz + m[1, 3] * ow
+        ez = m[2, 0] * ox + m[2, 1] * oy + m[2, 2] * oz + m[2, 3] * ow
+        ew = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
+        x = p[0, 0] * ex + p[0, 1] * ey + p[0, 2] * ez + p[0, 3] * ew
+        y = p[1, 0] * ex + p[1, 1] * ey + p[1, 2] * ez + p[1, 3] * ew
+        z = p[2, 0] * ex + p[2, 1] * ey + p[2, 2] * ez + p[2, 3] * ew
+        w = p[3, 0] * ex + p[3, 1] * ey + p[3, 2] * ez + p[3, 3] * ew
+        pos_clip[i, 0] = x
+        pos_clip[i, 1] = y
+        pos_clip[i, 2] = z
+        pos_clip[i, 3] = w
+        codes[i] = outcode(x, y, z, w, gx, gy)
+        window_of(x, y, z, w, window, pos_window, i)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def window_from_clip(pos_clip, window, pos_window):
+    for i in prange(pos_clip.shape[0]):
+        window_of(pos_clip[i, 0], pos_clip[i, 1], pos_clip[i, 2], pos_clip[i, 3], window, pos_window, i)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def classify(triangles, codes, out):
+    """Per triangle: INSIDE, REJECT (all vertices outside one plane) or CLIP."""
+    for t in prange(triangles.shape[0]):
+        c0 = codes[triangles[t, 0]]
+        c1 = codes[triangles[t, 1]]
+        c2 = codes[triangles[t, 2]]
+        if (c0 & c1 & c2) & REJECT_MASK:
+            out[t] = REJECT
+        elif (c0 | c1 | c2) & CLIP_MASK:
+            out[t] = CLIP
+        else:
+            out[t] = INSIDE
