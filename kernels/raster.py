@@ -126,9 +126,30 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane
 
 
 @njit(cache=True)
-def rasterize(key, tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane, bary, attr,
-              flat_color, color, depth):
-    """Entry point: hands ``key`` on as a literal, so each key is its own cached variant."""
+def _entry(key, tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane, bary, attr,
+           flat_color, color, depth):
+    """Hands ``key`` on as a literal, so each key is its own variant, cached on disk."""
     raster_tiles(literally(key), tiles, tile_start, tile_tris, tiles_x, bbox, edges, zplane, bary,
                  attr, flat_color, color, depth)
+
+
+_variants = {}
+
+
+def rasterize(key, *args):
+    """Run the variant for ``key``.
+
+    Calling ``_entry`` from Python makes Numba retry the call with the key as
+    a literal every time (about 10 ms); so the first call per key goes through
+    it, and later calls go straight to that variant's compiled entry point.
+    The arguments' types never change (``raster.pipeline`` fixes them).
+    """
+    fn = _variants.get(key)
+    if fn is not None:
+        return fn(key, *args)
+    _entry(key, *args)
+    for sig, cres in _entry.overloads.items():
+        if getattr(sig[0], "literal_value", None) == key:
+            _variants[key] = cres.entry_point
+    return None
 

@@ -4,7 +4,7 @@
 triangles into a ``Framebuffer`` with a ``DrawState``:
 
 - ``positions``: (N, 4) float64 object-space homogeneous positions
-  (an (N, 3) array is taken as w = 1);
+  ((N, 2) and (N, 3) arrays get GL's z = 0 and w = 1);
 - ``triangles``: (M, 3) integer vertex indices, in submission order; the
   third vertex of each is the provoking vertex (GL's last vertex) for flat
   shading;
@@ -88,10 +88,13 @@ def feature_key(state: DrawState, smooth: bool, perspective: bool) -> int:
 
 def _positions(positions) -> np.ndarray:
     pos = np.asarray(positions, dtype=np.float64)
-    if pos.ndim != 2 or pos.shape[1] not in (3, 4):
-        raise ValueError(f"positions must have shape (N, 3) or (N, 4), got {pos.shape}")
-    if pos.shape[1] == 3:
-        pos = np.concatenate([pos, np.ones((len(pos), 1))], axis=1)
+    if pos.ndim != 2 or pos.shape[1] not in (2, 3, 4):
+        raise ValueError(f"positions must have shape (N, 2), (N, 3) or (N, 4), got {pos.shape}")
+    if pos.shape[1] < 4:
+        # GL's defaults for missing coordinates: z = 0, w = 1.
+        pad = np.zeros((len(pos), 4 - pos.shape[1]))
+        pad[:, -1] = 1.0
+        pos = np.concatenate([pos, pad], axis=1)
     return np.ascontiguousarray(pos)
 
 

@@ -1,0 +1,252 @@
+"""The scene API: meshes, cameras and ``render``, lowered to ``pipeline.draw``.
+
+Everything a user hands in is validated here, with errors that name the
+argument and the first offending row, before any array reaches a kernel.
+Images come back top-down (row 0 is the top), as image libraries expect.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import transform
+from .framebuffer import Framebuffer
+from .pipeline import draw
+from .state import CULL_FACES, DEPTH_FUNCS, FRONT_FACES, DrawState
+
+
+def _first_bad_row(bad: np.ndarray) -> int:
+    return int(np.flatnonzero(bad.reshape(len(bad), -1).any(axis=1))[0])
+
+
+def _float_array(name: str, value, widths: tuple[int, ...]) -> np.ndarray:
+    arr = np.asarray(value)
+    if arr.dtype == object or not (np.issubdtype(arr.dtype, np.number) or arr.dtype == bool):
+        raise TypeError(f"{name} must be numeric, got dtype {arr.dtype}")
+    if np.issubdtype(arr.dtype, np.complexfloating):
+        raise TypeError(f"{name} must be real, got dtype {arr.dtype}")
+    if arr.ndim != 2 or arr.shape[1] not in widths:
+        want = " or ".join(f"(N, {w})" for w in widths)
+        raise ValueError(f"{name} must have shape {want}, got {arr.shape}")
+    arr = arr.astype(np.float64)
+    finite = np.isfinite(arr)
+    if not finite.all():
+        row = _first_bad_row(~finite)
+        raise ValueError(f"{name} row {row} is not finite: {arr[row].tolist()}")
+    return arr
+
+
+def _matrix(name: str, value) -> np.ndarray:
+    m = np.asarray(value, dtype=np.float64) if value is not None else np.eye(4)
+    if m.shape != (4, 4):
+        raise ValueError(f"{name} must be a (4, 4) matrix, got shape {m.shape}")
+    if not np.all(np.isfinite(m)):
+        raise ValueError(f"{name} has non-finite entries")
+    return m
+
+
+class Mesh:
+    """A triangle mesh: positions, triangle indices and optional per-vertex colours.
+
+    ``positions`` (N, 3) (or (N, 4) homogeneous) in object space;
+    ``indices`` (M, 3) integers in [0, N); ``colors`` (N, 3) or (N, 4), floats
+    in [0, 1] or uint8; ``transform`` the (4, 4) world_from_object matrix.
+    Triangles are counter-clockwise when seen from their front.
+    """
+
+    def __init__(self, positions, indices, colors=None, transform=None):
+        self.positions = _float_array("positions", positions, (3, 4))
+        n = len(self.positions)
+        idx = np.asarray(indices)
+        if idx.size == 0:
+            idx = np.zeros((0, 3), dtype=np.int64)
+        if not np.issubdtype(idx.dtype, np.integer):
+            raise TypeError(f"indices must be integers, got dtype {idx.dtype}")
+        if idx.ndim != 2 or idx.shape[1] != 3:
+            raise ValueError(f"indices must have shape (M, 3), got {idx.shape}")
+        out_of_range = (idx < 0) | (idx >= n)
+        if out_of_range.any():
+            row = _first_bad_row(out_of_range)
+            raise ValueError(f"indices row {row} refers to a vertex outside [0, {n}): {idx[row].tolist()}")
+        self.indices = np.ascontiguousarray(idx, dtype=np.int64)
+        self.colors = None if colors is None else self._colors(colors, n)
+        self.transform = _matrix("transform", transform)
+
+    @staticmethod
+    def _colors(colors, n: int) -> np.ndarray:
+        raw = np.asarray(colors)
+        scale = 255.0 if raw.dtype == np.uint8 else 1.0
+        c = _float_array("colors", raw, (3, 4)) / scale
+        if len(c) != n:
+            raise ValueError(f"colors must have one row per vertex ({n}), got {len(c)}")
+        if c.shape[1] == 3:
+            c = np.concatenate([c, np.ones((n, 1))], axis=1)
+        return c.astype(np.float32)
+
+    @classmethod
+    def from_trimesh(cls, mesh, transform=None) -> "Mesh":
+        """A Mesh from a ``trimesh.Trimesh``, with its vertex colours if it has them."""
+        colors = None
+        visual = getattr(mesh, "visual", None)
+        if visual is not None and getattr(visual, "kind", None) in ("vertex", "face"):
+            vc = np.asarray(visual.vertex_colors)
+            if vc.shape == (len(mesh.vertices), 4):
+                colors = vc.astype(np.uint8)
+        return cls(np.asarray(mesh.vertices), np.asarray(mesh.faces), colors=colors, transform=transform)
+
+    def bounds(self) -> np.ndarray:
+        """(2, 3) world-space axis-aligned box of the mesh."""
+        p = self.positions
+        if p.shape[1] == 3:
+            p = np.concatenate([p, np.ones((len(p), 1))], axis=1)
+        world = p @ self.transform.T
+        world = world[:, :3] / world[:, 3:4]
+        return np.stack([world.min(axis=0), world.max(axis=0)])
+
+    def __repr__(self) -> str:
+        return f"Mesh({len(self.positions)} vertices, {len(self.indices)} triangles)"
+
+
+def load(path) -> list[Mesh]:
+    """Every mesh in a file trimesh can load, with the scene graph's transforms applied."""
+    import trimesh
+
+    loaded = trimesh.load(str(Path(path)), force=None)
+    if isinstance(loaded, trimesh.Scene):
+        meshes = []
+        for node in loaded.graph.nodes_geometry:
+            world_from_node, name = loaded.graph[node]
+            geom = loaded.geometry[name]
+            if isinstance(geom, trimesh.Trimesh) and len(geom.faces):
+                meshes.append(Mesh.from_trimesh(geom, transform=world_from_node))
+        return meshes
+    if isinstance(loaded, trimesh.Trimesh):
+        return [Mesh.from_trimesh(loaded)]
+    raise ValueError(f"path {path!s} holds no triangle mesh (trimesh gave {type(loaded).__name__})")
+
+
+@dataclass
+class Camera:
+    """A view (eye_from_world) and a projection (clip_from_eye), (4, 4) float64 each."""
+
+    view: np.ndarray = field(default_factory=lambda: np.eye(4))
+    projection: np.ndarray = field(default_factory=lambda: np.eye(4))
+
+    def __post_init__(self):
+        self.view = _matrix("view", self.view)
+        self.projection = _matrix("projection", self.projection)
+
+    @classmethod
+    def look_at(cls, eye, at, up=(0.0, 1.0, 0.0), fovy=45.0, aspect=1.0, near=0.1, far=100.0) -> "Camera":
+        """gluLookAt and gluPerspective in one call."""
+        return cls(transform.look_at(eye, at, up), transform.perspective(fovy, aspect, near, far))
+
+    @classmethod
+    def framing(cls, bounds, aspect=1.0, fovy=40.0, direction=(1.0, 0.8, 1.4)) -> "Camera":
+        """A perspective camera that sees the whole box ``bounds`` (2, 3) from ``direction``."""
+        lo, hi = np.asarray(bounds, dtype=np.float64)
+        centre = (lo + hi) / 2.0
+        radius = max(float(np.linalg.norm(hi - lo)) / 2.0, 1e-9)
+        d = np.asarray(direction, dtype=np.float64)
+        d = d / np.linalg.norm(d)
+        half = np.radians(fovy) / 2.0
+        # Far enough that the bounding sphere fits the narrower field of view.
+        fit = min(half, np.arctan(np.tan(half) * aspect))
+        distance = radius / np.sin(fit)
+        eye = centre + d * distance
+        up = (0.0, 1.0, 0.0) if abs(d[1]) < 0.99 else (0.0, 0.0, -1.0)
+        near = max(distance - radius * 1.01, distance * 1e-3)
+        return cls(transform.look_at(eye, centre, up),
+                   transform.perspective(fovy, aspect, near, distance + radius * 1.01))
+
+
+class Scene:
+    """What is drawn: a list of meshes (later: lights, a global ambient)."""
+
+    def __init__(self, meshes=()):
+        if isinstance(meshes, Mesh):
+            meshes = [meshes]
+        self.meshes = list(meshes)
+        for i, m in enumerate(self.meshes):
+            if not isinstance(m, Mesh):
+                raise TypeError(f"meshes[{i}] must be a raster.Mesh, got {type(m).__name__}")
+
+    def bounds(self) -> np.ndarray:
+        if not self.meshes:
+            return np.array([[-1.0, -1.0, -1.0], [1.0, 1.0, 1.0]])
+        b = np.stack([m.bounds() for m in self.meshes])
+        return np.stack([b[:, 0].min(axis=0), b[:, 1].max(axis=0)])
+
+
+@dataclass
+class Frame:
+    """A rendered image: ``color`` (H, W, 4) uint8 and ``depth`` (H, W) float32, top-down."""
+
+    color: np.ndarray
+    depth: np.ndarray
+
+    @property
+    def width(self) -> int:
+        return self.color.shape[1]
+
+    @property
+    def height(self) -> int:
+        return self.color.shape[0]
+
+    def save(self, path) -> None:
+        """Write the colour image (PNG, or anything imageio writes)."""
+        import imageio.v3 as iio
+
+        iio.imwrite(str(path), self.color)
+
+
+def _as_scene(scene) -> Scene:
+    if isinstance(scene, Scene):
+        return scene
+    if isinstance(scene, Mesh):
+        return Scene([scene])
+    if isinstance(scene, (list, tuple)):
+        return Scene(scene)
+    raise TypeError(f"scene must be a raster.Scene, a Mesh or a list of them, got {type(scene).__name__}")
+
+
+def _choice(name: str, value, allowed):
+    if value not in allowed:
+        raise ValueError(f"{name} must be one of {allowed}, got {value!r}")
+    return value
+
+
+def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0.0, 0.0, 1.0),
+           depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
+           front_face: str = "ccw", shading: str = "smooth") -> Frame:
+    """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
+
+    ``cull`` is None, "back", "front" or "front_and_back"; ``shading`` is
+    "smooth" (Gouraud) or "flat" (the colour of each triangle's last vertex).
+    """
+    scene = _as_scene(scene)
+    if not isinstance(camera, Camera):
+        raise TypeError(f"camera must be a raster.Camera, got {type(camera).__name__}")
+    fb = Framebuffer(width, height)
+    bg = np.asarray(background, dtype=np.float64)
+    if bg.shape not in ((3,), (4,)) or not np.all(np.isfinite(bg)):
+        raise ValueError(f"background must be 3 or 4 finite floats, got {background!r}")
+    if bg.shape == (3,):
+        bg = np.append(bg, 1.0)
+    fb.clear(color=bg, depth=1.0)
+    base = DrawState(
+        clip_from_eye=camera.projection,
+        viewport=(0, 0, fb.width, fb.height),
+        depth_test=bool(depth_test),
+        depth_func=_choice("depth_func", depth_func, DEPTH_FUNCS),
+        cull_face=_choice("cull", cull, CULL_FACES),
+        front_face=_choice("front_face", front_face, FRONT_FACES),
+        shade_model=_choice("shading", shading, ("smooth", "flat")),
+    )
+    for mesh in scene.meshes:
+        base.eye_from_object = camera.view @ mesh.transform
+        draw(fb, base, mesh.positions, mesh.indices, mesh.colors)
+    return Frame(fb.read_color(), fb.read_depth())
