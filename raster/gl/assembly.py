@@ -1,0 +1,80 @@
+"""Primitive assembly: GL's primitive types lowered to triangles in submission order.
+
+``triangles(mode, count)`` gives the ``(M, 3)`` ``int64`` indices (into the
+primitive's own ``count`` vertices) of the triangles GL draws for ``count``
+vertices of ``mode``.  Two rules of GL 1.x (spec section 2.14.7, "Flatshading",
+and 2.6.1, "Begin and End") decide each triple's order, because the pipeline
+takes the *last* index of a triangle as its provoking vertex and its winding
+from the order:
+
+- the third index is GL's provoking vertex: ``i+2`` for strips and fans, the
+  4th vertex of an independent quad, ``2i+4`` (1-based) of a quad strip, and
+  the *first* vertex of a polygon;
+- each triangle keeps the winding of the primitive, so odd triangles of a
+  strip are written ``(i+1, i, i+2)``.
+
+Quads are split along the diagonal from their 2nd to their 4th vertex, as
+Mesa's draw module (llvmpipe, softpipe) does with last-vertex provoking
+(``v0 v1 v3``, ``v1 v2 v3``); quad strip ``i`` is the quad ``2i+2, 2i, 2i+1,
+2i+3`` split the same way, and a polygon is a fan about its first vertex,
+each triangle rotated to end on it.  The diagonal is visible in smooth
+shading, which is why it follows Mesa rather than any other choice.
+Leftover vertices (a 4th of a triangle list, a lone vertex of a quad strip)
+are ignored, as GL ignores them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .constants import (
+    GL_POLYGON,
+    GL_QUAD_STRIP,
+    GL_QUADS,
+    GL_TRIANGLE_FAN,
+    GL_TRIANGLE_STRIP,
+    GL_TRIANGLES,
+)
+
+TRIANGLE_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP, GL_POLYGON)
+
+_EMPTY = np.zeros((0, 3), dtype=np.int64)
+
+
+def triangles(mode: int, count: int) -> np.ndarray:
+    """Local vertex indices ``(M, 3)`` int64 of the triangles of ``count`` vertices of ``mode``."""
+    if mode == GL_TRIANGLES:
+        k = count // 3
+        return np.arange(3 * k, dtype=np.int64).reshape(k, 3)
+    if mode == GL_TRIANGLE_STRIP:
+        if count < 3:
+            return _EMPTY
+        i = np.arange(count - 2, dtype=np.int64)
+        odd = i & 1
+        return np.stack([i + odd, i + 1 - odd, i + 2], axis=1)
+    if mode == GL_TRIANGLE_FAN:
+        if count < 3:
+            return _EMPTY
+        i = np.arange(count - 2, dtype=np.int64)
+        return np.stack([np.zeros_like(i), i + 1, i + 2], axis=1)
+    if mode == GL_QUADS:
+        b = 4 * np.arange(count // 4, dtype=np.int64)
+        return _split_quads(b, b + 1, b + 2, b + 3)
+    if mode == GL_QUAD_STRIP:
+        if count < 4:
+            return _EMPTY
+        b = 2 * np.arange((count - 2) // 2, dtype=np.int64)
+        return _split_quads(b + 2, b, b + 1, b + 3)
+    if mode == GL_POLYGON:
+        if count < 3:
+            return _EMPTY
+        i = np.arange(count - 2, dtype=np.int64)
+        return np.stack([i + 1, i + 2, np.zeros_like(i)], axis=1)
+    raise ValueError(f"mode {mode:#x} is not a triangle primitive")
+
+
+def _split_quads(v0, v1, v2, v3) -> np.ndarray:
+    """Quads ``v0 v1 v2 v3`` (provoking vertex ``v3``) as ``v0 v1 v3``, ``v1 v2 v3``, quad by quad."""
+    first = np.stack([v0, v1, v3], axis=1)
+    second = np.stack([v1, v2, v3], axis=1)
+    return np.stack([first, second], axis=1).reshape(-1, 3)

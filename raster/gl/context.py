@@ -1,0 +1,350 @@
+"""A GL context: the fixed-function state, the matrix stacks, the framebuffer
+and the batch of draws not yet sent to the pipeline.
+
+GL entry points (``raster.gl.api``) act on the *current* context, the one a
+``with Context(w, h):`` block (or ``make_current()``) selected.  Draws are
+deferred: each ``glEnd``/``glDrawArrays``/``glDrawElements`` appends a
+*segment* (its vertices, colours and triangles) to the pending batch, and the
+batch goes through ``raster.pipeline.draw`` in one call when the next draw
+needs other state, or before anything that looks at pixels (``glClear``,
+``glReadPixels``, ``glFlush``/``glFinish``, ``read_color``/``read_depth``).
+
+Segments of one batch may have different modelview matrices (a scene that
+pushes, translates and draws many objects is still one batch): a batch whose
+segments share one modelview is drawn with it, otherwise each segment is
+taken to eye space here, in ``float64`` as the pipeline would, and the batch
+is drawn with an identity modelview.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import pipeline
+from ..framebuffer import Framebuffer
+from ..state import DrawState
+from . import constants as c
+from .errors import NoContext
+
+__all__ = ["Context", "current_context"]
+
+# Stack depths as Mesa 22 reports them (GL's minimums are 32, 2, 2).
+MAX_STACK_DEPTH = {c.GL_MODELVIEW: 32, c.GL_PROJECTION: 32, c.GL_TEXTURE: 10}
+# glViewport clamps its size to GL_MAX_VIEWPORT_DIMS (Mesa: 16384).
+MAX_VIEWPORT = 16384
+
+DEPTH_FUNCS = {
+    c.GL_NEVER: "never", c.GL_LESS: "less", c.GL_EQUAL: "equal", c.GL_LEQUAL: "lequal",
+    c.GL_GREATER: "greater", c.GL_NOTEQUAL: "notequal", c.GL_GEQUAL: "gequal", c.GL_ALWAYS: "always",
+}
+CULL_FACES = {c.GL_BACK: "back", c.GL_FRONT: "front", c.GL_FRONT_AND_BACK: "front_and_back"}
+FRONT_FACES = {c.GL_CCW: "ccw", c.GL_CW: "cw"}
+SHADE_MODELS = {c.GL_SMOOTH: "smooth", c.GL_FLAT: "flat"}
+
+# Every capability glEnable knows, with GL's initial value.
+CAPABILITIES = {
+    cap: False
+    for cap in (
+        c.GL_ALPHA_TEST, c.GL_AUTO_NORMAL, c.GL_BLEND, c.GL_COLOR_LOGIC_OP, c.GL_COLOR_MATERIAL,
+        c.GL_CULL_FACE, c.GL_DEPTH_TEST, c.GL_FOG, c.GL_LIGHTING, c.GL_LINE_SMOOTH,
+        c.GL_LINE_STIPPLE, c.GL_NORMALIZE, c.GL_POINT_SMOOTH, c.GL_POLYGON_OFFSET_FILL,
+        c.GL_POLYGON_OFFSET_LINE, c.GL_POLYGON_OFFSET_POINT, c.GL_POLYGON_SMOOTH,
+        c.GL_POLYGON_STIPPLE, c.GL_RESCALE_NORMAL, c.GL_SCISSOR_TEST, c.GL_STENCIL_TEST,
+        c.GL_TEXTURE_1D, c.GL_TEXTURE_2D, c.GL_TEXTURE_GEN_S, c.GL_TEXTURE_GEN_T,
+        c.GL_TEXTURE_GEN_R, c.GL_TEXTURE_GEN_Q,
+        c.GL_CLIP_PLANE0, c.GL_CLIP_PLANE1, c.GL_CLIP_PLANE2, c.GL_CLIP_PLANE3,
+        c.GL_CLIP_PLANE4, c.GL_CLIP_PLANE5,
+        c.GL_LIGHT0, c.GL_LIGHT1, c.GL_LIGHT2, c.GL_LIGHT3, c.GL_LIGHT4, c.GL_LIGHT5,
+        c.GL_LIGHT6, c.GL_LIGHT7,
+    )
+}
+CAPABILITIES[c.GL_DITHER] = True
+CAPABILITIES[c.GL_MULTISAMPLE] = True
+
+# Capabilities that change the picture and that raster does not implement yet:
+# a draw with one of them enabled raises NotImplementedError rather than
+# render something Mesa would not.  (The stencil test is absent because a
+# context without a stencil buffer passes it always, as GL says; dithering,
+# multisampling and the per-light, normal and texgen enables change nothing
+# while lighting and texturing are off.)
+UNIMPLEMENTED = {
+    c.GL_ALPHA_TEST: "GL_ALPHA_TEST", c.GL_BLEND: "GL_BLEND",
+    c.GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", c.GL_FOG: "GL_FOG", c.GL_LIGHTING: "GL_LIGHTING",
+    c.GL_POLYGON_OFFSET_FILL: "GL_POLYGON_OFFSET_FILL", c.GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
+    c.GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE", c.GL_TEXTURE_1D: "GL_TEXTURE_1D",
+    c.GL_TEXTURE_2D: "GL_TEXTURE_2D",
+    **{c.GL_CLIP_PLANE0 + i: f"GL_CLIP_PLANE{i}" for i in range(6)},
+}
+
+CLIENT_ARRAYS = (c.GL_VERTEX_ARRAY, c.GL_COLOR_ARRAY, c.GL_NORMAL_ARRAY, c.GL_TEXTURE_COORD_ARRAY)
+
+_current: "Context | None" = None
+
+
+def current_context() -> "Context":
+    """The current context; ``NoContext`` if none is."""
+    if _current is None:
+        raise NoContext("no raster.gl context is current: use `with raster.gl.Context(w, h):`")
+    return _current
+
+
+@dataclass
+class ClientArray:
+    """A client-side array as glVertexPointer/glColorPointer left it."""
+
+    size: int
+    gl_type: int
+    stride: int  # in bytes, as given (0: tightly packed)
+    data: np.ndarray  # the caller's array (a view when its dtype matched), 1-D
+
+
+@dataclass
+class _Segment:
+    eye_from_object: np.ndarray  # (4, 4) float64
+    positions: np.ndarray  # (N, 4) float64, object space
+    colors: np.ndarray | None  # (N, 4) float32 clamped, or None for ``color``
+    color: tuple  # the constant colour when ``colors`` is None (clamped)
+    triangles: np.ndarray  # (M, 3) int64 into this segment's vertices
+
+
+class Context:
+    """An offscreen GL context of ``width`` x ``height`` RGBA8 pixels with a depth buffer.
+
+    ``with Context(w, h) as ctx:`` makes it current for the block (the
+    previously current context, if any, is current again after it).
+    ``error_checking=False`` turns off the PyOpenGL-style exceptions: errors
+    are then only recorded, the first one sticking until ``glGetError``.
+    """
+
+    def __init__(self, width: int, height: int, *, error_checking: bool = True):
+        self.framebuffer = Framebuffer(width, height)
+        self.width = self.framebuffer.width
+        self.height = self.framebuffer.height
+        self.error_checking = bool(error_checking)
+        self._previous: list[Context | None] = []
+        # Statistics a test (or a curious user) can read.
+        self.pipeline_draws = 0  # calls of raster.pipeline.draw
+        self.segments_drawn = 0  # glEnd/glDrawArrays/glDrawElements that reached the pipeline
+
+        # -- errors; PyOpenGL's checker is off between glBegin and glEnd
+        self.error = c.GL_NO_ERROR
+        self.checking = True
+
+        # -- state, with GL's initial values
+        self.viewport = (0, 0, self.width, self.height)
+        self.depth_range = (0.0, 1.0)
+        self.scissor_box = (0, 0, self.width, self.height)
+        self.clear_color = (0.0, 0.0, 0.0, 0.0)
+        self.clear_depth = 1.0
+        self.enabled = dict(CAPABILITIES)
+        self.client_enabled = {a: False for a in CLIENT_ARRAYS}
+        self.depth_func = c.GL_LESS
+        self.depth_write = True
+        self.cull_face_mode = c.GL_BACK
+        self.front_face = c.GL_CCW
+        self.shade_model = c.GL_SMOOTH
+        self.color = (1.0, 1.0, 1.0, 1.0)  # current colour, unclamped as GL keeps it
+        self.pack_alignment = 4
+        self.unpack_alignment = 4
+        self.hints: dict[int, int] = {}
+
+        self.matrix_mode = c.GL_MODELVIEW
+        self.stacks = {mode: [np.eye(4)] for mode in MAX_STACK_DEPTH}
+
+        self.arrays: dict[int, ClientArray] = {}
+
+        # -- glBegin/glEnd
+        self.in_begin = False
+        self.begin_mode = None
+        self.begin_positions: list = []
+        self.begin_colors: list = []
+
+        # -- the pending batch
+        self._batch_key = None
+        self._batch_state: DrawState | None = None
+        self._segments: list[_Segment] = []
+
+    # -- being current --------------------------------------------------------
+
+    def make_current(self) -> None:
+        """Make this the context GL calls act on."""
+        global _current
+        _current = self
+
+    def __enter__(self) -> "Context":
+        global _current
+        self._previous.append(_current)
+        _current = self
+        return self
+
+    def __exit__(self, *exc) -> None:
+        global _current
+        if exc[0] is None:
+            self.flush()
+        _current = self._previous.pop()
+
+    # -- reading the picture ------------------------------------------------------
+
+    def read_color(self) -> np.ndarray:
+        """The colour buffer, (H, W, 4) uint8, row 0 at the top."""
+        self.flush()
+        return self.framebuffer.read_color()
+
+    def read_depth(self) -> np.ndarray:
+        """The depth buffer, (H, W) float32 window depth, row 0 at the top."""
+        self.flush()
+        return self.framebuffer.read_depth()
+
+    # -- errors ----------------------------------------------------------------------
+
+    def record(self, code: int) -> None:
+        """Record a GL error; as in GL, the first one sticks until glGetError."""
+        if self.error == c.GL_NO_ERROR:
+            self.error = code
+
+    def take_error(self) -> int:
+        code, self.error = self.error, c.GL_NO_ERROR
+        return code
+
+    # -- matrices --------------------------------------------------------------------
+
+    @property
+    def stack(self) -> list:
+        return self.stacks[self.matrix_mode]
+
+    @property
+    def modelview(self) -> np.ndarray:
+        return self.stacks[c.GL_MODELVIEW][-1]
+
+    @property
+    def projection(self) -> np.ndarray:
+        return self.stacks[c.GL_PROJECTION][-1]
+
+    def set_matrix(self, m: np.ndarray) -> None:
+        self.stack[-1] = m
+
+    # -- drawing -----------------------------------------------------------------------
+
+    def _draw_key(self):
+        """Everything but the modelview that a batch must share, hashable."""
+        cull = CULL_FACES[self.cull_face_mode] if self.enabled[c.GL_CULL_FACE] else None
+        scissor = self.scissor_box if self.enabled[c.GL_SCISSOR_TEST] else None
+        return (
+            self.projection.tobytes(), self.viewport, self.depth_range,
+            self.enabled[c.GL_DEPTH_TEST], self.depth_func, self.depth_write, cull,
+            self.front_face, self.shade_model, scissor,
+        )
+
+    def _check_implemented(self) -> None:
+        missing = [name for cap, name in UNIMPLEMENTED.items() if self.enabled[cap]]
+        if missing:
+            raise NotImplementedError(
+                f"raster.gl cannot draw with {', '.join(missing)} enabled yet "
+                "(see docs/gl.md for the supported subset)"
+            )
+
+    def submit(self, positions: np.ndarray, triangles: np.ndarray, colors) -> None:
+        """Queue one draw.
+
+        ``positions`` (N, 4) float64 in object space, ``triangles`` (M, 3)
+        int64 into them, ``colors`` (N, 4) float RGBA per vertex or one RGBA
+        tuple for all (unclamped, as GL's current colour is kept).
+        """
+        self._check_implemented()
+        # Primitives with a non-finite vertex are dropped, as Mesa drops them.
+        bad = ~np.isfinite(positions).all(axis=1)
+        if bad.any() and len(triangles):
+            triangles = triangles[~bad[triangles].any(axis=1)]
+        if len(triangles) == 0:
+            return
+        if self.viewport[2] == 0 or self.viewport[3] == 0:
+            return  # a viewport without area draws nothing
+        if self.enabled[c.GL_SCISSOR_TEST] and (self.scissor_box[2] == 0 or self.scissor_box[3] == 0):
+            return
+        mv = self.modelview
+        if not (np.isfinite(mv).all() and np.isfinite(self.projection).all()):
+            return  # every vertex would be non-finite in clip space: dropped
+        key = self._draw_key()
+        if key != self._batch_key:
+            self.flush()
+            self._batch_key = key
+            self._batch_state = self._draw_state()
+        if isinstance(colors, tuple):
+            seg = _Segment(mv.copy(), positions, None, _clamp_color(colors), triangles)
+        else:
+            seg = _Segment(mv.copy(), positions, _clamp_colors(colors), None, triangles)
+        self._segments.append(seg)
+
+    def _draw_state(self) -> DrawState:
+        key = self._batch_key
+        return DrawState(
+            eye_from_object=np.eye(4),
+            clip_from_eye=self.projection.copy(),
+            viewport=self.viewport,
+            depth_range=self.depth_range,
+            depth_test=key[3],
+            depth_func=DEPTH_FUNCS[self.depth_func],
+            depth_write=self.depth_write,
+            cull_face=key[6],
+            front_face=FRONT_FACES[self.front_face],
+            shade_model=SHADE_MODELS[self.shade_model],
+            scissor=key[9],
+        )
+
+    def flush(self) -> None:
+        """Send the pending batch through the pipeline (one call)."""
+        segments = self._segments
+        if not segments:
+            return
+        state = self._batch_state
+        self._segments = []
+        self._batch_key = None
+        self._batch_state = None
+
+        first = segments[0].eye_from_object
+        if all(np.array_equal(s.eye_from_object, first) for s in segments[1:]):
+            state.eye_from_object = first
+            positions = [s.positions for s in segments]
+        else:
+            # Different modelviews in one batch: to eye space here, in float64.
+            positions = [s.positions @ s.eye_from_object.T for s in segments]
+        positions = positions[0] if len(positions) == 1 else np.concatenate(positions)
+
+        offsets = np.cumsum([0] + [len(s.positions) for s in segments[:-1]])
+        if len(segments) == 1:
+            triangles = segments[0].triangles
+        else:
+            triangles = np.concatenate([s.triangles + o for s, o in zip(segments, offsets)])
+
+        colors = None
+        if all(s.colors is None for s in segments) and len({s.color for s in segments}) == 1:
+            state.color = segments[0].color
+        else:
+            parts = []
+            for s in segments:
+                if s.colors is None:
+                    parts.append(np.broadcast_to(np.asarray(s.color, np.float32), (len(s.positions), 4)))
+                else:
+                    parts.append(s.colors)
+            colors = np.ascontiguousarray(np.concatenate(parts), dtype=np.float32)
+
+        self.pipeline_draws += 1
+        self.segments_drawn += len(segments)
+        pipeline.draw(self.framebuffer, state, np.ascontiguousarray(positions),
+                      np.ascontiguousarray(triangles, dtype=np.int64), colors)
+
+
+def _clamp_color(rgba) -> tuple:
+    """GL clamps vertex colours to [0, 1] before rasterization; NaN becomes 1 as on llvmpipe."""
+    out = []
+    for v in rgba:
+        v = float(v)
+        out.append(1.0 if v != v else min(max(v, 0.0), 1.0))
+    return tuple(out)
+
+
+def _clamp_colors(colors: np.ndarray) -> np.ndarray:
+    colors = np.nan_to_num(np.asarray(colors, dtype=np.float32), nan=1.0, posinf=1.0, neginf=0.0)
+    return np.clip(colors, 0.0, 1.0)

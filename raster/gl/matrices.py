@@ -1,0 +1,183 @@
+"""The three matrix stacks and the calls that change them.
+
+``glMatrixMode`` picks GL_MODELVIEW (``eye_from_object``), GL_PROJECTION
+(``clip_from_eye``) or GL_TEXTURE; every other call acts on the top of that
+stack.  Matrices are (4, 4) ``float64`` acting on column vectors, and kept in
+``float64`` (Mesa keeps ``float32``); ``glLoadMatrix``/``glMultMatrix`` read
+16 values in GL's column-major memory order (so a C-order numpy ``M`` must
+be passed as ``M.T``, as on PyOpenGL).  The ``f`` variants round their
+arguments to ``float32``, as the C calls do; the ``d`` and suffixless ones
+do not.  The matrices themselves come from ``raster.transform``.
+
+Errors follow GL and Mesa: a stack push beyond GL_MAX_*_STACK_DEPTH is
+GL_STACK_OVERFLOW, a pop of the last matrix GL_STACK_UNDERFLOW, glFrustum
+with ``near <= 0``, ``far <= 0``, ``left == right``, ``bottom == top`` or
+``near == far`` and glOrtho with equal bounds GL_INVALID_VALUE; glRotate
+about a zero axis leaves the matrix unchanged.  Arguments that are not
+finite, or that overflow, give a matrix of NaN (which draws nothing).
+"""
+
+from __future__ import annotations
+
+
+import numpy as np
+
+from .. import transform
+from . import constants as c
+from .context import MAX_STACK_DEPTH
+from .entry import Invalid, gl_function, lookup
+
+__all__ = [
+    "glMatrixMode", "glLoadIdentity", "glLoadMatrixf", "glLoadMatrixd", "glMultMatrixf",
+    "glMultMatrixd", "glPushMatrix", "glPopMatrix", "glTranslatef", "glTranslated",
+    "glTranslate", "glRotatef", "glRotated", "glRotate", "glScalef", "glScaled", "glScale",
+    "glFrustum", "glOrtho",
+]
+
+_NAN = np.full((4, 4), np.nan)
+
+
+def _safely(build, *args) -> np.ndarray:
+    """``build(*args)`` from raster.transform, or NaN where its arguments are not finite."""
+    try:
+        return build(*args)
+    except ValueError:
+        return _NAN.copy()
+
+
+def _f32(values):
+    return [float(np.float32(v)) for v in values]
+
+
+def _matrix_arg(m, dtype) -> np.ndarray:
+    """16 values in column-major order (flat or (4, 4) in memory order) as a column-vector matrix."""
+    a = np.asarray(m, dtype=dtype)
+    if a.size != 16:
+        raise ValueError(f"expected 16 matrix values, got an array of shape {a.shape}")
+    return a.reshape(4, 4).T.astype(np.float64)
+
+
+def _multiply(ctx, m: np.ndarray) -> None:
+    with np.errstate(all="ignore"):
+        ctx.set_matrix(ctx.stack[-1] @ m)
+
+
+@gl_function()
+def glMatrixMode(ctx, mode):
+    ctx.matrix_mode = lookup(MAX_STACK_DEPTH, mode)
+
+
+@gl_function()
+def glLoadIdentity(ctx):
+    ctx.set_matrix(np.eye(4))
+
+
+@gl_function()
+def glLoadMatrixf(ctx, m):
+    ctx.set_matrix(_matrix_arg(m, np.float32))
+
+
+@gl_function()
+def glLoadMatrixd(ctx, m):
+    ctx.set_matrix(_matrix_arg(m, np.float64))
+
+
+@gl_function()
+def glMultMatrixf(ctx, m):
+    _multiply(ctx, _matrix_arg(m, np.float32))
+
+
+@gl_function()
+def glMultMatrixd(ctx, m):
+    _multiply(ctx, _matrix_arg(m, np.float64))
+
+
+@gl_function()
+def glPushMatrix(ctx):
+    stack = ctx.stack
+    if len(stack) >= MAX_STACK_DEPTH[ctx.matrix_mode]:
+        raise Invalid(c.GL_STACK_OVERFLOW)
+    stack.append(stack[-1].copy())
+
+
+@gl_function()
+def glPopMatrix(ctx):
+    stack = ctx.stack
+    if len(stack) <= 1:
+        raise Invalid(c.GL_STACK_UNDERFLOW)
+    stack.pop()
+
+
+def _translate(ctx, x, y, z):
+    _multiply(ctx, _safely(transform.translate, x, y, z))
+
+
+def _scale(ctx, x, y, z):
+    _multiply(ctx, _safely(transform.scale, x, y, z))
+
+
+def _rotate(ctx, angle, x, y, z):
+    if x == 0 and y == 0 and z == 0:
+        return  # Mesa leaves the matrix as it is
+    _multiply(ctx, _safely(transform.rotate, angle, x, y, z))
+
+
+@gl_function()
+def glTranslatef(ctx, x, y, z):
+    _translate(ctx, *_f32((x, y, z)))
+
+
+@gl_function()
+def glTranslated(ctx, x, y, z):
+    _translate(ctx, float(x), float(y), float(z))
+
+
+@gl_function()
+def glScalef(ctx, x, y, z):
+    _scale(ctx, *_f32((x, y, z)))
+
+
+@gl_function()
+def glScaled(ctx, x, y, z):
+    _scale(ctx, float(x), float(y), float(z))
+
+
+@gl_function()
+def glRotatef(ctx, angle, x, y, z):
+    _rotate(ctx, *_f32((angle, x, y, z)))
+
+
+@gl_function()
+def glRotated(ctx, angle, x, y, z):
+    _rotate(ctx, float(angle), float(x), float(y), float(z))
+
+
+glTranslate = glTranslated
+glScale = glScaled
+glRotate = glRotated
+
+
+def frustum_impl(ctx, left, right, bottom, top, near, far):
+    l, r, b, t, n, f = (float(v) for v in (left, right, bottom, top, near, far))
+    if n <= 0 or f <= 0 or l == r or b == t or n == f:
+        raise Invalid(c.GL_INVALID_VALUE)
+    _multiply(ctx, _safely(transform.frustum, l, r, b, t, n, f))
+
+
+def ortho_impl(ctx, left, right, bottom, top, near, far):
+    l, r, b, t, n, f = (float(v) for v in (left, right, bottom, top, near, far))
+    if l == r or b == t or n == f:
+        raise Invalid(c.GL_INVALID_VALUE)
+    _multiply(ctx, _safely(transform.ortho, l, r, b, t, n, f))
+
+
+@gl_function()
+def glFrustum(ctx, left, right, bottom, top, near, far):
+    frustum_impl(ctx, left, right, bottom, top, near, far)
+
+
+@gl_function()
+def glOrtho(ctx, left, right, bottom, top, near, far):
+    ortho_impl(ctx, left, right, bottom, top, near, far)
+
+
