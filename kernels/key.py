@@ -13,6 +13,10 @@ INTERP_COLOR = 1 << 2  # Gouraud: interpolate vertex colours; otherwise one colo
 PERSPECTIVE = 1 << 3  # 1/w varies over a triangle: divide per pixel for perspective-correct attributes
 DEPTH_FUNC_SHIFT = 4  # three bits: the depth comparison, one of DEPTH_FUNCS
 DEPTH_FUNC_MASK = 7 << DEPTH_FUNC_SHIFT
+SECONDARY = 1 << 7  # with INTERP_COLOR: attributes are rgba + specular rgb, added per pixel
+PHONG = 1 << 8  # light per pixel: attributes are eye normal and eye position
+PHONG_COLOR = 1 << 9  # with PHONG: the vertex colour follows (colour material)
+PHONG_SEPARATE = 1 << 10  # with PHONG: clamp primary and specular apart before adding them
 
 # The order matches GL's enums (GL_NEVER + i), so GL's value minus GL_NEVER is the code.
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
@@ -30,7 +34,12 @@ def describe(key: int) -> str:
         parts.append("depth-" + DEPTH_FUNCS[depth_func_of(key)])
     if key & DEPTH_WRITE:
         parts.append("zwrite")
-    parts.append("gouraud" if key & INTERP_COLOR else "flat")
+    if key & PHONG:
+        parts.append("phong" + ("+colormaterial" if key & PHONG_COLOR else ""))
+    else:
+        parts.append("gouraud" if key & INTERP_COLOR else "flat")
+    if key & (SECONDARY | PHONG_SEPARATE):
+        parts.append("separate-specular")
     if key & PERSPECTIVE:
         parts.append("perspective")
     return "+".join(parts)

@@ -15,12 +15,14 @@ Conventions fixed here:
   ``(256 x + 128, 256 y + 128)``.  The window origin is bottom-left (GL).
 - Each triangle is put in counter-clockwise order (positive area, y up), so
   the inside is where all three edge functions are >= 0.
-- Fill convention: a centre exactly on an edge belongs to the triangle if the
-  edge is a top or left edge in the window seen with y up: a left edge runs
-  downward (dy < 0), a top edge is horizontal and runs leftward (dy == 0,
-  dx < 0) in counter-clockwise order.  Other edges have their constant
-  lowered by one, which turns ``>= 0`` into ``> 0`` on them.  Two triangles
-  sharing an edge see it with opposite directions, so exactly one owns it.
+- Fill convention, llvmpipe's (measured, tests/data/mesa_tolerance.md): a
+  centre exactly on an edge belongs to the triangle if the edge's inward
+  normal (A, B) has A > 0, or A == 0 and B > 0: left edges and bottom edges
+  in GL's y-up window (D3D's top-left rule read in y-down rows).  In
+  counter-clockwise order a left edge runs downward (dy < 0) and a bottom
+  edge rightward (dy == 0, dx > 0).  Other edges have their constant lowered
+  by one, which turns ``>= 0`` into ``> 0`` on them.  Two triangles sharing
+  an edge see it with opposite directions, so exactly one owns it.
 """
 
 import numpy as np
@@ -48,7 +50,7 @@ def _edge(xa, ya, xb, yb, edges, t, k):
     c += (a + b) * HALF
     dy = yb - ya
     dx = xb - xa
-    if not (dy < 0 or (dy == 0 and dx < 0)):
+    if not (dy < 0 or (dy == 0 and dx > 0)):
         c -= 1
     edges[t, 3 * k + 0] = a * ONE
     edges[t, 3 * k + 1] = b * ONE
@@ -73,15 +75,20 @@ def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def setup(triangles, provoking, skip, pos_window, colors, rect, cull, front_ccw, perspective,
-          valid, front, bbox, edges, zplane, bary, attr, flat_color):
+def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, cull, front_ccw,
+          perspective, valid, front, bbox, edges, zplane, bary, attr, flat_color):
     """One row per triangle; ``valid[t] = 0`` for skipped, culled, empty ones.
 
     ``rect`` = (x0, y0, x1, y1) pixel bounds (inclusive-exclusive) of what may
-    be drawn: framebuffer, viewport and scissor intersected.  ``colors`` is
-    (V, 4) float32 clamped to [0, 1].  ``bary`` holds three planes: 1/w
-    (constant 1 if not ``perspective``) and lambda_1/w_1, lambda_2/w_2, whose
-    ratios to the first are the perspective-correct barycentrics.
+    be drawn: framebuffer, viewport and scissor intersected.  ``attrs`` is
+    (V, Ka) float32 per-vertex attributes; ``attr`` (T, 3, K) receives one
+    side's K of them (the back side's, columns K..2K, for back faces when
+    ``two_side``) as the value at vertex 0 and the differences to vertices 1
+    and 2.  ``flat_color`` is the packed colour of the provoking vertex, its
+    rgba in the first four columns plus, when ``secondary``, the specular rgb
+    in the next three.  ``bary`` holds three planes: 1/w (constant 1 if not
+    ``perspective``) and lambda_1/w_1, lambda_2/w_2, whose ratios to the first
+    are the perspective-correct barycentrics.
     """
     for t in prange(triangles.shape[0]):
         valid[t] = 0
@@ -153,14 +160,18 @@ def setup(triangles, provoking, skip, pos_window, colors, rect, cull, front_ccw,
         _plane(q0, q1, q2, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 0)
         _plane(0.0, q1, 0.0, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 1)
         _plane(0.0, 0.0, q2, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 2)
-        for c in range(attr.shape[2]):
-            a0 = colors[i0, c]
+        width = attr.shape[2]
+        off = width if (two_side and not is_front) else 0
+        for c in range(width):
+            a0 = attrs[i0, off + c]
             attr[t, 0, c] = a0
-            attr[t, 1, c] = colors[i1, c] - a0
-            attr[t, 2, c] = colors[i2, c] - a0
+            attr[t, 1, c] = attrs[i1, off + c] - a0
+            attr[t, 2, c] = attrs[i2, off + c] - a0
         p = provoking[t]
-        r = np.uint32(np.floor(colors[p, 0] * 255.0 + 0.5))
-        g = np.uint32(np.floor(colors[p, 1] * 255.0 + 0.5))
-        b = np.uint32(np.floor(colors[p, 2] * 255.0 + 0.5))
-        a = np.uint32(np.floor(colors[p, 3] * 255.0 + 0.5))
-        flat_color[t] = r | (g << 8) | (b << 16) | (a << 24)
+        packed = np.uint32(0)
+        for c in range(min(width, 4)):
+            v = attrs[p, off + c]
+            if secondary and c < 3:
+                v += attrs[p, off + 4 + c]
+            packed |= np.uint32(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5)) << np.uint32(8 * c)
+        flat_color[t] = packed

@@ -15,11 +15,13 @@ bounding boxes.
 import numpy as np
 from numba import njit, prange
 
+from .lighting import shade
+
 LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
 GUARD_LEFT, GUARD_RIGHT, GUARD_BOTTOM, GUARD_TOP, W_MIN = 64, 128, 256, 512, 1024
 REJECT_MASK = LEFT | RIGHT | BOTTOM | TOP | NEAR | FAR
 CLIP_MASK = NEAR | FAR | GUARD_LEFT | GUARD_RIGHT | GUARD_BOTTOM | GUARD_TOP | W_MIN
-W_EPSILON = 1e-300  # see raster.clip: only w == 0 needs guarding; the near plane keeps w > 0
+W_EPSILON = 2.0 ** -64  # see raster.clip: only w == 0 needs guarding; the near plane keeps w > 0
 
 INSIDE, REJECT, CLIP = 0, 1, 2
 
@@ -39,13 +41,16 @@ def outcode(x, y, z, w, gx, gy):
         c |= NEAR
     if z > w:
         c |= FAR
-    if x < -gx * w:
+    # The same expressions as raster.clip, so INSIDE triangles pass its planes bit for bit.
+    gxw = gx * w
+    gyw = gy * w
+    if x < -gxw:
         c |= GUARD_LEFT
-    if x > gx * w:
+    if x > gxw:
         c |= GUARD_RIGHT
-    if y < -gy * w:
+    if y < -gyw:
         c |= GUARD_BOTTOM
-    if y > gy * w:
+    if y > gyw:
         c |= GUARD_TOP
     if not w >= W_EPSILON:  # also catches NaN
         c |= W_MIN
@@ -109,9 +114,100 @@ def classify(triangles, codes, out):
         c0 = codes[triangles[t, 0]]
         c1 = codes[triangles[t, 1]]
         c2 = codes[triangles[t, 2]]
-        if (c0 & c1 & c2) & REJECT_MASK:
+        if (c0 & c1 & c2) & (REJECT_MASK | W_MIN):
             out[t] = REJECT
         elif (c0 | c1 | c2) & CLIP_MASK:
             out[t] = CLIP
         else:
             out[t] = INSIDE
+
+
+NORMALS_AS_GIVEN, NORMALS_NORMALIZE, NORMALS_RESCALE = 0, 1, 2
+_CHUNKS = 64
+
+
+@njit(inline="always")
+def _eye_normal(normals, i, nm, mode, rescale):
+    ax = normals[i, 0]
+    ay = normals[i, 1]
+    az = normals[i, 2]
+    nx = nm[0, 0] * ax + nm[0, 1] * ay + nm[0, 2] * az
+    ny = nm[1, 0] * ax + nm[1, 1] * ay + nm[1, 2] * az
+    nz = nm[2, 0] * ax + nm[2, 1] * ay + nm[2, 2] * az
+    if mode == NORMALS_NORMALIZE:
+        length = np.sqrt(nx * nx + ny * ny + nz * nz)
+        if length > 0.0:
+            nx /= length
+            ny /= length
+            nz /= length
+    elif mode == NORMALS_RESCALE:
+        nx *= rescale
+        ny *= rescale
+        nz *= rescale
+    return nx, ny, nz
+
+
+@njit(inline="always")
+def _eye_position(pos_object, i, m):
+    ox = pos_object[i, 0]
+    oy = pos_object[i, 1]
+    oz = pos_object[i, 2]
+    ow = pos_object[i, 3]
+    ex = m[0, 0] * ox + m[0, 1] * oy + m[0, 2] * oz + m[0, 3] * ow
+    ey = m[1, 0] * ox + m[1, 1] * oy + m[1, 2] * oz + m[1, 3] * ow
+    ez = m[2, 0] * ox + m[2, 1] * oy + m[2, 2] * oz + m[2, 3] * ow
+    ew = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
+    if ew != 0.0 and ew != 1.0:
+        ex /= ew
+        ey /= ew
+        ez /= ew
+    return ex, ey, ez
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def light(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
+          lights, material, model, cm, two_side, separate, out):
+    """Per-vertex lighting (Gouraud, flat): colours clamped to [0, 1] as GL does per vertex.
+
+    ``out`` (N, K): per lit side, rgba (plus specular rgb when ``separate``);
+    the back side follows the front when ``two_side``.  ``cm`` (2,) holds the
+    colour-material masks of front and back.
+    """
+    n = pos_object.shape[0]
+    width = 7 if separate else 4
+    sides = 2 if two_side else 1
+    for c in prange(_CHUNKS):
+        buf = np.empty(7)
+        for i in range(n * c // _CHUNKS, n * (c + 1) // _CHUNKS):
+            px, py, pz = _eye_position(pos_object, i, eye_from_object)
+            nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
+            col = colors[i]
+            for side in range(sides):
+                shade(nx, ny, nz, px, py, pz, side, lights, material, model, cm[side], col, buf)
+                base = side * width
+                if separate:
+                    for k in range(7):
+                        out[i, base + k] = min(max(buf[k], 0.0), 1.0)
+                else:
+                    for k in range(3):
+                        # Without separate specular GL adds it before clamping.
+                        out[i, base + k] = min(max(buf[k] + buf[4 + k], 0.0), 1.0)
+                    out[i, base + 3] = min(max(buf[3], 0.0), 1.0)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def phong_attributes(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
+                     with_color, out):
+    """Per-vertex inputs of per-pixel lighting: eye normal, eye position (and the colour)."""
+    for i in prange(pos_object.shape[0]):
+        px, py, pz = _eye_position(pos_object, i, eye_from_object)
+        nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
+        out[i, 0] = nx
+        out[i, 1] = ny
+        out[i, 2] = nz
+        out[i, 3] = px
+        out[i, 4] = py
+        out[i, 5] = pz
+        if with_color:
+            for k in range(4):
+                out[i, 6 + k] = colors[i, k]

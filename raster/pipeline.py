@@ -8,7 +8,9 @@ triangles into a ``Framebuffer`` with a ``DrawState``:
 - ``triangles``: (M, 3) integer vertex indices, in submission order; the
   third vertex of each is the provoking vertex (GL's last vertex) for flat
   shading;
-- ``colors``: (N, 4) float RGBA per vertex, or None for ``state.color``.
+- ``colors``: (N, 4) float RGBA per vertex, or None for ``state.color``;
+- ``normals``: (N, 3) object-space normals, or None for ``state.normal``
+  (read only when ``state.lighting`` is set).
 
 Each stage is a function from arrays to arrays; the kernels live in
 ``kernels/`` and see only those arrays.  Callers (the scene API and
@@ -25,6 +27,7 @@ import numpy as np
 from kernels import binning, key as K, raster as raster_kernel, setup as setup_kernel, vertex
 from kernels.layout import TILE
 
+from . import lighting as lowering
 from .framebuffer import Framebuffer
 from .state import DrawState
 
@@ -45,7 +48,7 @@ class Setup(NamedTuple):
     edges: np.ndarray  # (T, 9) int64 A, B, C of the three edge functions over pixel coordinates
     zplane: np.ndarray  # (T, 3) float64 window depth plane over pixel coordinates
     bary: np.ndarray  # (T, 9) float64 planes 1/w, lambda1/w1, lambda2/w2
-    attr: np.ndarray  # (T, 3, 4) float32 colour at vertex 0 and differences to vertices 1 and 2
+    attr: np.ndarray  # (T, 3, K) float32 attributes at vertex 0 and differences to vertices 1 and 2
     flat_color: np.ndarray  # (T,) uint32 packed colour of the provoking vertex
 
 
@@ -79,11 +82,69 @@ def feature_key(state: DrawState, smooth: bool, perspective: bool) -> int:
         key |= K.DEPTH_TEST | (K.DEPTH_FUNCS.index(state.depth_func) << K.DEPTH_FUNC_SHIFT)
         if state.depth_write:
             key |= K.DEPTH_WRITE
-    if smooth:
+    lit = state.lighting
+    if lit is not None and lit.per_pixel:
+        key |= K.PHONG
+        if lit.color_material is not None:
+            key |= K.PHONG_COLOR
+        if lit.separate_specular:
+            key |= K.PHONG_SEPARATE
+    elif smooth:
         key |= K.INTERP_COLOR
+        if lit is not None and lit.separate_specular:
+            key |= K.SECONDARY
     if perspective:
         key |= K.PERSPECTIVE
     return key
+
+
+class Shading(NamedTuple):
+    """What the vertex stage hands on for colour: attributes and how to read them."""
+
+    attrs: np.ndarray  # (N, Ka) float32
+    width: int  # attributes per side that setup keeps per triangle
+    two_side: bool  # attrs hold a back side after the front one (setup picks by facing)
+    secondary: bool  # colour attributes carry specular rgb after rgba
+    lights: np.ndarray
+    material: np.ndarray
+    model: np.ndarray
+    cm: np.ndarray
+
+
+_NO_LIGHTS = (np.zeros((0, 21)), np.zeros((2, 17)), np.zeros(5), np.zeros(2, dtype=np.int64))
+
+
+def _normals(normals, n: int, state: DrawState) -> np.ndarray:
+    if normals is None:
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(state.normal, dtype=np.float64), (n, 3)))
+    nrm = np.asarray(normals, dtype=np.float64)
+    if nrm.shape != (n, 3):
+        raise ValueError(f"normals must have shape ({n}, 3), got {nrm.shape}")
+    return np.ascontiguousarray(nrm)
+
+
+def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
+    """Colours lit per vertex (Gouraud, flat), or the inputs of per-pixel lighting (Phong)."""
+    lit = state.lighting
+    if lit is None:
+        return Shading(cols, 4, False, False, *_NO_LIGHTS)
+    n = len(pos)
+    nrm = _normals(normals, n, state)
+    mv = np.ascontiguousarray(state.eye_from_object, dtype=np.float64)
+    nm, mode, rescale = lowering.normal_transform(mv, lit.normals)
+    lights, material = lowering.pack_lights(lit), lowering.pack_material(lit)
+    model, cm = lowering.pack_model(lit), lowering.color_material_masks(lit)
+    cols64 = cols.astype(np.float64)
+    if lit.per_pixel:
+        width = 10 if lit.color_material is not None else 6
+        attrs = np.empty((n, width), dtype=np.float32)
+        vertex.phong_attributes(pos, nrm, cols64, mv, nm, mode, rescale, lit.color_material is not None, attrs)
+        return Shading(attrs, width, False, False, lights, material, model, cm)
+    width = 7 if lit.separate_specular else 4
+    attrs = np.empty((n, width * (2 if lit.two_side else 1)), dtype=np.float32)
+    vertex.light(pos, nrm, cols64, mv, nm, mode, rescale, lights, material, model, cm,
+                 lit.two_side, lit.separate_specular, attrs)
+    return Shading(attrs, width, lit.two_side, lit.separate_specular, lights, material, model, cm)
 
 
 def _positions(positions) -> np.ndarray:
@@ -148,7 +209,9 @@ def transform_vertices(pos, state: DrawState):
 def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
     """Replace straddling triangles by their clipped fans, in submission order.
 
-    Returns (triangles, provoking, skip, pos_window, colors) for setup.
+    ``colors`` stands for any per-vertex attributes, interpolated linearly in
+    clip space.  Returns (triangles, provoking, skip, pos_window, colors) for
+    setup.
     """
     cls = np.empty(len(tris), dtype=np.uint8)
     vertex.classify(tris, codes, cls)
@@ -175,7 +238,7 @@ def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
             out_skip.view(np.uint8), pos_window, colors)
 
 
-def setup_triangles(tris, provoking, skip, pos_window, colors, rect, state, perspective) -> Setup:
+def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state, perspective) -> Setup:
     t = len(tris)
     out = Setup(
         valid=np.empty(t, dtype=np.uint8),
@@ -184,15 +247,15 @@ def setup_triangles(tris, provoking, skip, pos_window, colors, rect, state, pers
         edges=np.empty((t, 9), dtype=np.int64),
         zplane=np.empty((t, 3)),
         bary=np.empty((t, 9)),
-        attr=np.empty((t, 3, 4), dtype=np.float32),
+        attr=np.empty((t, 3, shading.width), dtype=np.float32),
         flat_color=np.empty(t, dtype=np.uint32),
     )
-    setup_kernel.setup(tris, provoking, skip, pos_window, colors, rect, _CULL[state.cull_face],
-                       state.front_face == "ccw", perspective, *out)
+    setup_kernel.setup(tris, provoking, skip, pos_window, shading.attrs, shading.two_side, shading.secondary,
+                       rect, _CULL[state.cull_face], state.front_face == "ccw", perspective, *out)
     return out
 
 
-def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None) -> None:
+def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None) -> None:
     """Render one batch of triangles into ``fb`` (see the module docstring)."""
     state.validate()
     pos = _positions(positions)
@@ -204,14 +267,21 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None) -
     if rect[0] >= rect[2] or rect[1] >= rect[3]:
         return
     pos_clip, pos_window, codes, window, guard = transform_vertices(pos, state)
-    tris, provoking, skip, pos_window, cols = clip_stage(tris, pos_clip, pos_window, cols, codes, window, guard)
+    shading = vertex_shading(state, pos, cols, normals)
+    tris, provoking, skip, pos_window, attrs = clip_stage(tris, pos_clip, pos_window, shading.attrs, codes,
+                                                          window, guard)
+    shading = shading._replace(attrs=attrs)
     perspective = not _is_affine(state, pos)
-    smooth = per_vertex and state.shade_model == "smooth"
-    s = setup_triangles(tris, provoking, skip, pos_window, cols, rect, state, perspective)
+    # Lit colours vary over a triangle even where the vertex colours are all one.
+    varying = per_vertex or state.lighting is not None
+    smooth = varying and state.shade_model == "smooth"
+    s = setup_triangles(tris, provoking, skip, pos_window, shading, rect, state, perspective)
     tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
     tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
     if len(tiles) == 0:
         return
     key = feature_key(state, smooth, perspective)
+    two_side = state.lighting is not None and state.lighting.two_side
     raster_kernel.rasterize(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edges, s.zplane,
-                            s.bary, s.attr, s.flat_color, fb.color, fb.depth)
+                            s.bary, s.attr, s.flat_color, s.front, two_side, shading.lights, shading.material,
+                            shading.model, shading.cm, fb.color, fb.depth)

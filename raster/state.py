@@ -21,6 +21,75 @@ def _identity() -> np.ndarray:
     return np.eye(4)
 
 
+COLOR_MATERIAL_FACES = ("front", "back", "front_and_back")
+COLOR_MATERIAL_MODES = ("emission", "ambient", "diffuse", "specular", "ambient_and_diffuse")
+NORMAL_MODES = ("as_given", "normalize", "rescale")
+
+
+@dataclass
+class LightSource:
+    """One enabled light, in eye space (GL transforms position and spot direction when they are set).
+
+    GL's defaults are those of lights 1 to 7; light 0's diffuse and specular are white.
+    """
+
+    position: tuple = (0.0, 0.0, 1.0, 0.0)
+    ambient: tuple = (0.0, 0.0, 0.0, 1.0)
+    diffuse: tuple = (0.0, 0.0, 0.0, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    spot_direction: tuple = (0.0, 0.0, -1.0)
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    attenuation: tuple = (1.0, 0.0, 0.0)  # constant, linear, quadratic
+
+
+@dataclass
+class MaterialState:
+    """One side's material, with GL's defaults."""
+
+    emission: tuple = (0.0, 0.0, 0.0, 1.0)
+    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+
+
+@dataclass
+class LightingState:
+    """GL_LIGHTING on: the enabled lights, the light model, both materials."""
+
+    lights: list = field(default_factory=list)
+    model_ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    local_viewer: bool = False
+    two_side: bool = False
+    separate_specular: bool = False
+    front: MaterialState = field(default_factory=MaterialState)
+    back: MaterialState = field(default_factory=MaterialState)
+    # (face, mode) while GL_COLOR_MATERIAL is on: the current colour replaces those material colours.
+    color_material: tuple | None = None
+    normals: str = "as_given"  # or "normalize" (GL_NORMALIZE), "rescale" (GL_RESCALE_NORMAL)
+    per_pixel: bool = False  # Phong: light each pixel with the interpolated normal (an extension)
+
+    def validate(self) -> None:
+        if self.normals not in NORMAL_MODES:
+            raise ValueError(f"normals must be one of {NORMAL_MODES}, got {self.normals!r}")
+        if self.color_material is not None:
+            face, mode = self.color_material
+            if face not in COLOR_MATERIAL_FACES or mode not in COLOR_MATERIAL_MODES:
+                raise ValueError(f"color_material must be (face, mode) from {COLOR_MATERIAL_FACES} and "
+                                 f"{COLOR_MATERIAL_MODES}, got {self.color_material!r}")
+        for side in (self.front, self.back):
+            if not 0.0 <= side.shininess <= 128.0:
+                raise ValueError(f"shininess must be in [0, 128], got {side.shininess}")
+        for i, light in enumerate(self.lights):
+            if not (0.0 <= light.spot_cutoff <= 90.0 or light.spot_cutoff == 180.0):
+                raise ValueError(f"lights[{i}].spot_cutoff must be in [0, 90] or 180, got {light.spot_cutoff}")
+            if not 0.0 <= light.spot_exponent <= 128.0:
+                raise ValueError(f"lights[{i}].spot_exponent must be in [0, 128], got {light.spot_exponent}")
+            if min(light.attenuation) < 0.0:
+                raise ValueError(f"lights[{i}].attenuation must not be negative, got {light.attenuation}")
+
+
 @dataclass
 class DrawState:
     """Everything that decides how one batch of triangles is drawn.
@@ -43,6 +112,9 @@ class DrawState:
     scissor: tuple[int, int, int, int] | None = None
     # The colour used when a draw has no per-vertex colours (GL's current colour).
     color: tuple[float, float, float, float] = (1.0, 1.0, 1.0, 1.0)
+    # The normal used when a lit draw has no per-vertex normals (GL's current normal).
+    normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    lighting: LightingState | None = None
 
     def validate(self) -> None:
         """Raise ValueError naming the field that is out of its domain."""
@@ -68,3 +140,5 @@ class DrawState:
         n, f = self.depth_range
         if not (np.isfinite(n) and np.isfinite(f)):
             raise ValueError(f"depth_range must be finite, got {self.depth_range}")
+        if self.lighting is not None:
+            self.lighting.validate()

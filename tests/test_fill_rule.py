@@ -15,8 +15,8 @@ def _img(text):
 
 
 def test_right_triangle_on_pixel_centres():
-    # Legs along the centres of row 0 and column 0: the left edge is drawn, the bottom edge is not,
-    # and neither is the hypotenuse (a right edge).
+    # Legs along the centres of row 0 and column 0: the left and bottom edges are drawn, the
+    # hypotenuse (a right edge) is not: llvmpipe's rule (tests/data/mesa_tolerance.md).
     got = coverage(8, 6, [(0.5, 0.5), (4.5, 0.5), (0.5, 4.5)], [[0, 1, 2]])
     want = _img("""
         00000000
@@ -24,7 +24,7 @@ def test_right_triangle_on_pixel_centres():
         10000000
         11000000
         11100000
-        00000000
+        11110000
     """)
     np.testing.assert_array_equal(got, want)
 
