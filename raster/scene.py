@@ -12,10 +12,11 @@ from pathlib import Path
 
 import numpy as np
 
+from . import lighting as lowering
 from . import transform
 from .framebuffer import Framebuffer
 from .pipeline import draw
-from .state import CULL_FACES, DEPTH_FUNCS, FRONT_FACES, DrawState
+from .state import CULL_FACES, DEPTH_FUNCS, FRONT_FACES, DrawState, LightingState, LightSource, MaterialState
 
 
 def _first_bad_row(bad: np.ndarray) -> int:
@@ -48,16 +49,105 @@ def _matrix(name: str, value) -> np.ndarray:
     return m
 
 
+def _rgba(name: str, value) -> tuple:
+    c = np.asarray(value, dtype=np.float64).ravel()
+    if c.shape not in ((3,), (4,)) or not np.all(np.isfinite(c)):
+        raise ValueError(f"{name} must be 3 or 4 finite floats, got {value!r}")
+    return tuple(float(v) for v in (np.append(c, 1.0) if c.shape == (3,) else c))
+
+
+@dataclass
+class Material:
+    """A Phong material: GL's emission, ambient, diffuse, specular (RGBA) and shininess (0 to 128).
+
+    The defaults are GL's.  Alpha is the diffuse colour's alpha.
+    """
+
+    diffuse: tuple = (0.8, 0.8, 0.8, 1.0)
+    ambient: tuple = (0.2, 0.2, 0.2, 1.0)
+    specular: tuple = (0.0, 0.0, 0.0, 1.0)
+    emission: tuple = (0.0, 0.0, 0.0, 1.0)
+    shininess: float = 0.0
+
+    def __post_init__(self):
+        for name in ("diffuse", "ambient", "specular", "emission"):
+            setattr(self, name, _rgba(name, getattr(self, name)))
+        if not (isinstance(self.shininess, (int, float, np.floating, np.integer)) and 0.0 <= self.shininess <= 128.0):
+            raise ValueError(f"shininess must be a number in [0, 128], got {self.shininess!r}")
+        self.shininess = float(self.shininess)
+
+    def lowered(self) -> MaterialState:
+        return MaterialState(self.emission, self.ambient, self.diffuse, self.specular, self.shininess)
+
+
+@dataclass
+class Light:
+    """A light: positional (w != 0) or directional (w == 0), with GL's parameters.
+
+    ``position`` and ``spot_direction`` are in world space (moved by the
+    camera's view) or, with ``space="eye"``, fixed to the camera.  The
+    defaults are GL's light 0: white diffuse and specular, from +z at infinity.
+    ``attenuation`` is (constant, linear, quadratic); ``spot_cutoff`` is in
+    degrees, 0 to 90, or 180 for no spot.
+    """
+
+    position: tuple = (0.0, 0.0, 1.0, 0.0)
+    diffuse: tuple = (1.0, 1.0, 1.0, 1.0)
+    specular: tuple = (1.0, 1.0, 1.0, 1.0)
+    ambient: tuple = (0.0, 0.0, 0.0, 1.0)
+    spot_direction: tuple = (0.0, 0.0, -1.0)
+    spot_exponent: float = 0.0
+    spot_cutoff: float = 180.0
+    attenuation: tuple = (1.0, 0.0, 0.0)
+    space: str = "world"
+
+    def __post_init__(self):
+        p = np.asarray(self.position, dtype=np.float64).ravel()
+        if p.shape == (3,):
+            p = np.append(p, 1.0)
+        if p.shape != (4,) or not np.all(np.isfinite(p)):
+            raise ValueError(f"position must be 3 or 4 finite floats, got {self.position!r}")
+        self.position = tuple(float(v) for v in p)
+        for name in ("diffuse", "specular", "ambient"):
+            setattr(self, name, _rgba(name, getattr(self, name)))
+        d = np.asarray(self.spot_direction, dtype=np.float64).ravel()
+        if d.shape != (3,) or not np.all(np.isfinite(d)):
+            raise ValueError(f"spot_direction must be 3 finite floats, got {self.spot_direction!r}")
+        self.spot_direction = tuple(float(v) for v in d)
+        if not (0.0 <= self.spot_cutoff <= 90.0 or self.spot_cutoff == 180.0):
+            raise ValueError(f"spot_cutoff must be in [0, 90] or 180, got {self.spot_cutoff!r}")
+        if not 0.0 <= self.spot_exponent <= 128.0:
+            raise ValueError(f"spot_exponent must be in [0, 128], got {self.spot_exponent!r}")
+        a = np.asarray(self.attenuation, dtype=np.float64).ravel()
+        if a.shape != (3,) or not np.all(np.isfinite(a)) or (a < 0).any() or not a.any():
+            raise ValueError(f"attenuation must be 3 non-negative floats, not all zero, got {self.attenuation!r}")
+        self.attenuation = tuple(float(v) for v in a)
+        if self.space not in ("world", "eye"):
+            raise ValueError(f"space must be 'world' or 'eye', got {self.space!r}")
+
+    def lowered(self, eye_from_world: np.ndarray) -> LightSource:
+        """The light in eye space, as GL keeps it."""
+        m = np.eye(4) if self.space == "eye" else eye_from_world
+        pos = m @ np.asarray(self.position)
+        direction = m[:3, :3] @ np.asarray(self.spot_direction)
+        return LightSource(tuple(pos), self.ambient, self.diffuse, self.specular, tuple(direction),
+                           float(self.spot_exponent), float(self.spot_cutoff), self.attenuation)
+
+
 class Mesh:
-    """A triangle mesh: positions, triangle indices and optional per-vertex colours.
+    """A triangle mesh: positions, triangle indices, optional colours, normals and material.
 
     ``positions`` (N, 3) (or (N, 4) homogeneous) in object space;
     ``indices`` (M, 3) integers in [0, N); ``colors`` (N, 3) or (N, 4), floats
-    in [0, 1] or uint8; ``transform`` the (4, 4) world_from_object matrix.
+    in [0, 1] or uint8; ``normals`` (N, 3) (computed, angle-weighted, when a
+    lit scene needs them and none are given); ``material`` a ``Material`` and
+    ``back_material`` the one for back faces under two-sided lighting (the
+    front one if None); ``transform`` the (4, 4) world_from_object matrix.
     Triangles are counter-clockwise when seen from their front.
     """
 
-    def __init__(self, positions, indices, colors=None, transform=None):
+    def __init__(self, positions, indices, colors=None, transform=None, normals=None, material=None,
+                 back_material=None):
         self.positions = _float_array("positions", positions, (3, 4))
         n = len(self.positions)
         idx = np.asarray(indices)
@@ -74,6 +164,30 @@ class Mesh:
         self.indices = np.ascontiguousarray(idx, dtype=np.int64)
         self.colors = None if colors is None else self._colors(colors, n)
         self.transform = _matrix("transform", transform)
+        self.normals = None
+        if normals is not None:
+            self.normals = _float_array("normals", normals, (3,))
+            if len(self.normals) != n:
+                raise ValueError(f"normals must have one row per vertex ({n}), got {len(self.normals)}")
+        for name, m in (("material", material), ("back_material", back_material)):
+            if m is not None and not isinstance(m, Material):
+                raise TypeError(f"{name} must be a raster.Material, got {type(m).__name__}")
+        self.material = material if material is not None else Material()
+        self.back_material = back_material
+
+    def vertex_normals(self, weighting: str = "angle") -> np.ndarray:
+        """The given normals, or the area- or angle-weighted average of the faces around each vertex."""
+        if self.normals is None:
+            self.normals = lowering.vertex_normals(self.positions, self.indices, weighting)
+        return self.normals
+
+    def faceted(self) -> "Mesh":
+        """The same surface with its own three vertices per triangle and face normals: flat facets."""
+        idx = self.indices.reshape(-1)
+        normals = np.repeat(lowering.face_normals(self.positions, self.indices), 3, axis=0)
+        colors = None if self.colors is None else self.colors[idx]
+        return Mesh(self.positions[idx], np.arange(len(idx)).reshape(-1, 3), colors, self.transform, normals,
+                    self.material, self.back_material)
 
     @staticmethod
     def _colors(colors, n: int) -> np.ndarray:
@@ -95,7 +209,8 @@ class Mesh:
             vc = np.asarray(visual.vertex_colors)
             if vc.shape == (len(mesh.vertices), 4):
                 colors = vc.astype(np.uint8)
-        return cls(np.asarray(mesh.vertices), np.asarray(mesh.faces), colors=colors, transform=transform)
+        return cls(np.asarray(mesh.vertices), np.asarray(mesh.faces), colors=colors, transform=transform,
+                   normals=np.asarray(mesh.vertex_normals))
 
     def bounds(self) -> np.ndarray:
         """(2, 3) world-space axis-aligned box of the mesh."""
@@ -164,15 +279,27 @@ class Camera:
 
 
 class Scene:
-    """What is drawn: a list of meshes (later: lights, a global ambient)."""
+    """What is drawn: meshes, the lights (up to 8 or more) and the global ambient light.
 
-    def __init__(self, meshes=()):
+    A scene is lit when it has lights or ``lit=True`` (ambient and emission
+    alone); otherwise meshes show their vertex colours (white without).
+    """
+
+    def __init__(self, meshes=(), lights=(), ambient=(0.2, 0.2, 0.2, 1.0), lit=None):
         if isinstance(meshes, Mesh):
             meshes = [meshes]
         self.meshes = list(meshes)
         for i, m in enumerate(self.meshes):
             if not isinstance(m, Mesh):
                 raise TypeError(f"meshes[{i}] must be a raster.Mesh, got {type(m).__name__}")
+        if isinstance(lights, Light):
+            lights = [lights]
+        self.lights = list(lights)
+        for i, light in enumerate(self.lights):
+            if not isinstance(light, Light):
+                raise TypeError(f"lights[{i}] must be a raster.Light, got {type(light).__name__}")
+        self.ambient = _rgba("ambient", ambient)
+        self.lit = bool(self.lights) if lit is None else bool(lit)
 
     def bounds(self) -> np.ndarray:
         if not self.meshes:
@@ -219,13 +346,37 @@ def _choice(name: str, value, allowed):
     return value
 
 
+def _lighting(scene: Scene, camera: Camera, mesh: Mesh, shading: str, local_viewer: bool, two_side: bool,
+              separate_specular: bool) -> LightingState | None:
+    if not scene.lit:
+        return None
+    return LightingState(
+        lights=[light.lowered(camera.view) for light in scene.lights],
+        model_ambient=scene.ambient,
+        local_viewer=bool(local_viewer),
+        two_side=bool(two_side),
+        separate_specular=bool(separate_specular),
+        front=mesh.material.lowered(),
+        back=(mesh.back_material or mesh.material).lowered(),
+        # Vertex colours of a lit mesh colour its ambient and diffuse reflectance, as trimesh's do.
+        color_material=("front_and_back", "ambient_and_diffuse") if mesh.colors is not None else None,
+        # Meshes come in any scale: normals are renormalised after the modelview (GL_NORMALIZE).
+        normals="normalize",
+        per_pixel=shading == "phong",
+    )
+
+
 def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0.0, 0.0, 1.0),
            depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
-           front_face: str = "ccw", shading: str = "smooth") -> Frame:
+           front_face: str = "ccw", shading: str = "smooth", local_viewer: bool = False,
+           two_side: bool = False, separate_specular: bool = False) -> Frame:
     """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
 
     ``cull`` is None, "back", "front" or "front_and_back"; ``shading`` is
-    "smooth" (Gouraud) or "flat" (the colour of each triangle's last vertex).
+    "smooth" (Gouraud: lit per vertex, interpolated), "flat" (each triangle
+    the colour of its last vertex) or "phong" (lit per pixel with the
+    interpolated normal).  ``local_viewer``, ``two_side`` and
+    ``separate_specular`` are GL's light-model settings.
     """
     scene = _as_scene(scene)
     if not isinstance(camera, Camera):
@@ -244,9 +395,11 @@ def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0
         depth_func=_choice("depth_func", depth_func, DEPTH_FUNCS),
         cull_face=_choice("cull", cull, CULL_FACES),
         front_face=_choice("front_face", front_face, FRONT_FACES),
-        shade_model=_choice("shading", shading, ("smooth", "flat")),
+        shade_model="flat" if _choice("shading", shading, ("smooth", "flat", "phong")) == "flat" else "smooth",
     )
     for mesh in scene.meshes:
         base.eye_from_object = camera.view @ mesh.transform
-        draw(fb, base, mesh.positions, mesh.indices, mesh.colors)
+        base.lighting = _lighting(scene, camera, mesh, shading, local_viewer, two_side, separate_specular)
+        normals = mesh.vertex_normals() if base.lighting is not None else None
+        draw(fb, base, mesh.positions, mesh.indices, mesh.colors, normals)
     return Frame(fb.read_color(), fb.read_depth())

@@ -171,3 +171,67 @@ def test_cli_render_model(tmp_path):
     out = tmp_path / "out.png"
     assert main(["render", str(path), "-o", str(out), "--size", "64x48"]) == 0
     assert main(["render", str(tmp_path / "missing.obj"), "-o", str(out)]) == 2
+
+
+def _lit_sphere(shading, light, material, size=64, **kw):
+    pos, tris, normals = shapes.sphere(1.0, 64, 32)
+    mesh = raster.Mesh(pos, tris, normals=normals, material=material)
+    cam = raster.Camera(raster.look_at((0, 0, 4), (0, 0, 0), (0, 1, 0)), raster.perspective(35, 1, 1, 10))
+    return raster.render(raster.Scene(mesh, lights=[light], ambient=(0, 0, 0, 1)), cam, size, size,
+                         shading=shading, **kw)
+
+
+@pytest.mark.parametrize("shading", ["smooth", "phong"])
+def test_lit_sphere_is_brightest_facing_the_light(shading):
+    # A directional light from +x: the lit half is the right half of the image, brightest at the right rim
+    # (diffuse only: the normal meets the light at the sphere's +x point, seen edge-on).
+    light = raster.Light(position=(1, 0, 1, 0))
+    f = _lit_sphere(shading, light, raster.Material(diffuse=(1, 1, 1), ambient=(0, 0, 0)))
+    red = f.color[..., 0].astype(float)
+    cy, cx = np.unravel_index(np.argmax(red), red.shape)
+    # The normal (1, 0, 1)/sqrt(2) points at the light; it projects right of centre, on the middle row.
+    assert abs(cy - 31.5) <= 2 and cx > 40
+    assert red[:, :20].max() < red.max() / 2
+
+
+def test_light_in_eye_space_follows_the_camera():
+    light_eye = raster.Light(position=(0, 0, 1, 0), space="eye")
+    mat = raster.Material(diffuse=(1, 1, 1), ambient=(0, 0, 0))
+    f = _lit_sphere("smooth", light_eye, mat)
+    red = f.color[..., 0].astype(float)
+    cy, cx = np.unravel_index(np.argmax(red), red.shape)
+    assert abs(cy - 31.5) <= 2 and abs(cx - 31.5) <= 2
+
+
+def test_phong_catches_a_highlight_gouraud_misses():
+    # A coarse sphere with a tight highlight between vertices: Phong shows it, Gouraud smears it.
+    pos, tris, normals = shapes.sphere(1.0, 8, 4)
+    mat = raster.Material(diffuse=(0, 0, 0), ambient=(0, 0, 0), specular=(1, 1, 1), shininess=100)
+    mesh = raster.Mesh(pos, tris, normals=normals, material=mat, transform=raster.rotate(22.5, 0, 1, 0))
+    cam = raster.Camera(raster.look_at((0, 0, 4), (0, 0, 0), (0, 1, 0)), raster.perspective(35, 1, 1, 10))
+    scene = raster.Scene(mesh, lights=[raster.Light(position=(0, 0, 1, 0))], ambient=(0, 0, 0, 1))
+    phong = raster.render(scene, cam, 64, 64, shading="phong").color[..., 0]
+    gouraud = raster.render(scene, cam, 64, 64, shading="smooth").color[..., 0]
+    assert phong.max() >= 240 and gouraud.max() < phong.max() - 40, (phong.max(), gouraud.max())
+
+
+def test_lighting_validation():
+    with pytest.raises(ValueError, match="shininess"):
+        raster.Material(shininess=200)
+    with pytest.raises(ValueError, match="spot_cutoff"):
+        raster.Light(spot_cutoff=120)
+    with pytest.raises(ValueError, match="attenuation"):
+        raster.Light(attenuation=(0, 0, 0))
+    with pytest.raises(ValueError, match="normals"):
+        raster.Mesh([[0, 0, 0]] * 3, [[0, 1, 2]], normals=[[0, 0, 1]] * 2)
+    with pytest.raises(TypeError, match="lights"):
+        raster.Scene([], lights=["sun"])
+    with pytest.raises(ValueError, match="shading"):
+        raster.render([], raster.Camera(), 4, 4, shading="toon")
+
+
+def test_faceted_mesh_has_face_normals():
+    pos, tris, normals = shapes.cube(1.0)
+    mesh = raster.Mesh(pos, tris).faceted()
+    assert len(mesh.positions) == 36
+    np.testing.assert_allclose(np.linalg.norm(mesh.normals, axis=1), 1.0)
