@@ -452,6 +452,10 @@ def test_assembly_counts_and_provoking_vertices():
     assert t(gl.GL_TRIANGLE_STRIP, 5).tolist() == [[0, 1, 2], [2, 1, 3], [2, 3, 4]]
     assert t(gl.GL_TRIANGLE_FAN, 5).tolist() == [[0, 1, 2], [0, 2, 3], [0, 3, 4]]
     assert t(gl.GL_QUADS, 9).tolist() == [[0, 1, 3], [1, 2, 3], [4, 5, 7], [5, 6, 7]]
+    # Mesa's diagonal for smooth quads drawn without indices
+    assert t(gl.GL_QUADS, 4, True).tolist() == [[0, 1, 2], [0, 2, 3]]
+    assert assembly.quad_split(indexed=False, flat=False)
+    assert not assembly.quad_split(indexed=True, flat=False) and not assembly.quad_split(False, True)
     assert t(gl.GL_QUAD_STRIP, 7).tolist() == [[2, 0, 3], [0, 1, 3], [4, 2, 5], [2, 3, 5]]
     assert t(gl.GL_POLYGON, 5).tolist() == [[1, 2, 0], [2, 3, 0], [3, 4, 0]]
     for mode, short in [(gl.GL_TRIANGLES, 2), (gl.GL_TRIANGLE_STRIP, 2), (gl.GL_TRIANGLE_FAN, 2),
@@ -471,7 +475,8 @@ def test_assembly_keeps_the_primitives_winding():
     for mode in (gl.GL_TRIANGLE_FAN, gl.GL_POLYGON):
         assert (_signed_areas(ring, assembly.triangles(mode, 6)) > 0).all()
     quads = np.array([[0, 0], [1, 0], [1, 1], [0, 1]] * 2, dtype=float)
-    assert (_signed_areas(quads, assembly.triangles(gl.GL_QUADS, 8)) > 0).all()
+    for diagonal in (False, True):
+        assert (_signed_areas(quads, assembly.triangles(gl.GL_QUADS, 8, diagonal)) > 0).all()
 
 
 # -- gathering into the pipeline -------------------------------------------------------------

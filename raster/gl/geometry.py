@@ -49,6 +49,10 @@ def _mode(mode) -> int:
     raise Invalid(c.GL_INVALID_ENUM)
 
 
+def _quad_diagonal(ctx, indexed: bool) -> bool:
+    return assembly.quad_split(indexed, ctx.shade_model == c.GL_FLAT)
+
+
 # -- glBegin / glEnd ----------------------------------------------------------
 
 
@@ -69,7 +73,7 @@ def glEnd(ctx):
     ctx.in_begin = False
     pos, col = ctx.begin_positions, ctx.begin_colors
     ctx.begin_positions, ctx.begin_colors = [], []
-    tris = assembly.triangles(ctx.begin_mode, len(pos))
+    tris = assembly.triangles(ctx.begin_mode, len(pos), _quad_diagonal(ctx, indexed=False))
     if len(tris) == 0:
         return
     positions = np.array(pos, dtype=np.float64)
@@ -295,7 +299,7 @@ def glDrawArrays(ctx, mode, first, count):
     non_negative(first, count)
     if count == 0:
         return
-    tris = assembly.triangles(mode, count) + first
+    tris = assembly.triangles(mode, count, _quad_diagonal(ctx, indexed=False)) + first
     _arrays_draw(ctx, mode, first + count, tris)
 
 
@@ -314,7 +318,7 @@ def _draw_elements(ctx, mode, count, gl_type, indices):
     if idx.size < count:
         raise Invalid(c.GL_INVALID_OPERATION)  # would read past the index array
     idx = idx[:count].astype(np.int64)
-    tris = idx[assembly.triangles(mode, count)]
+    tris = idx[assembly.triangles(mode, count, _quad_diagonal(ctx, indexed=True))]
     if len(tris) == 0:
         return
     _arrays_draw(ctx, mode, int(idx.max()) + 1, tris)
