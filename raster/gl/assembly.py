@@ -27,6 +27,8 @@ are ignored, as GL ignores them.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .constants import (
@@ -43,7 +45,22 @@ TRIANGLE_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL
 _EMPTY = np.zeros((0, 3), dtype=np.int64)
 
 
+@functools.lru_cache(maxsize=512)
+def _cached(mode: int, count: int, first_diagonal: bool) -> np.ndarray:
+    tris = _triangles(mode, count, first_diagonal)
+    tris.flags.writeable = False
+    return tris
+
+
 def triangles(mode: int, count: int, smooth_quads_first_diagonal: bool = False) -> np.ndarray:
+    """Local vertex indices ``(M, 3)`` int64 of the triangles of ``count`` vertices of ``mode``
+    (read-only; small counts, the common immediate-mode case, are computed once)."""
+    if count <= 4096:
+        return _cached(mode, count, bool(smooth_quads_first_diagonal))
+    return _triangles(mode, count, smooth_quads_first_diagonal)
+
+
+def _triangles(mode: int, count: int, smooth_quads_first_diagonal: bool = False) -> np.ndarray:
     """Local vertex indices ``(M, 3)`` int64 of the triangles of ``count`` vertices of ``mode``.
 
     ``smooth_quads_first_diagonal`` splits GL_QUADS along the diagonal from
