@@ -425,6 +425,8 @@ def test_glu_errors_surface_at_the_next_gl_call(ctx):
 def test_unimplemented_features_say_so(ctx, drawn):
     with pytest.raises(NotImplementedError, match="GL_LINES"):
         gl.glBegin(gl.GL_LINES)
+    with pytest.raises(gl.GLError):  # error checking still on: the failed glBegin changed nothing
+        gl.glEnable(12345)
     gl.glEnable(gl.GL_LIGHTING)
     with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
         _tri(gl.GL_TRIANGLES, [(0, 0, 0), (1, 0, 0), (0, 1, 0)])
@@ -673,3 +675,63 @@ def test_clear_and_read_pixels_shapes(ctx):
     top_down = gl.current_context().read_color()
     np.testing.assert_array_equal(top_down, img[::-1])
     assert gl.glGetIntegerv(gl.GL_PACK_ALIGNMENT) == 1  # PyOpenGL sets it for the read
+
+
+# -- batching does not change the picture (real pipeline) ----------------------------------------
+
+from hypothesis import given, settings, strategies as st  # noqa: E402
+
+_draw = st.fixed_dictionaries({
+    "mode": st.sampled_from(["GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_POLYGON"]),
+    "verts": st.lists(st.tuples(*[st.floats(-1.2, 1.2)] * 3), min_size=3, max_size=8),
+    "colour": st.tuples(*[st.floats(0, 1)] * 3),
+    "angle": st.floats(-180, 180),
+    "shift": st.tuples(*[st.floats(-0.5, 0.5)] * 3),
+    "depth_func": st.sampled_from(["GL_LESS", "GL_LEQUAL", "GL_ALWAYS"]),
+    "cull": st.booleans(),
+    "flat": st.booleans(),
+    "arrays": st.booleans(),
+})
+
+
+def _batching_scene(draws, flush_each):
+    with gl.Context(48, 40) as ctx:
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glEnable(gl.GL_DEPTH_TEST)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glOrtho(-1.5, 1.5, -1.5, 1.5, -2, 2)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        for d in draws:
+            gl.glDepthFunc(getattr(gl, d["depth_func"]))
+            (gl.glEnable if d["cull"] else gl.glDisable)(gl.GL_CULL_FACE)
+            gl.glShadeModel(gl.GL_FLAT if d["flat"] else gl.GL_SMOOTH)
+            gl.glPushMatrix()
+            gl.glTranslated(*d["shift"])
+            gl.glRotated(d["angle"], 0.3, 0.5, 1.0)
+            mode = getattr(gl, d["mode"])
+            if d["arrays"]:
+                gl.glEnableClientState(gl.GL_VERTEX_ARRAY)
+                gl.glColor3d(*d["colour"])
+                gl.glVertexPointer(3, gl.GL_DOUBLE, 0, np.array(d["verts"]))
+                gl.glDrawArrays(mode, 0, len(d["verts"]))
+                gl.glDisableClientState(gl.GL_VERTEX_ARRAY)
+            else:
+                gl.glBegin(mode)
+                for i, v in enumerate(d["verts"]):
+                    gl.glColor3d(*(np.roll(d["colour"], i)))
+                    gl.glVertex3d(*v)
+                gl.glEnd()
+            gl.glPopMatrix()
+            if flush_each:
+                gl.glFlush()
+        return ctx.read_color(), ctx.read_depth(), ctx.pipeline_draws
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(_draw, min_size=1, max_size=6))
+def test_batching_draws_the_same_picture_as_drawing_each_at_once(draws):
+    batched = _batching_scene(draws, flush_each=False)
+    one_by_one = _batching_scene(draws, flush_each=True)
+    np.testing.assert_array_equal(batched[0], one_by_one[0])
+    np.testing.assert_array_equal(batched[1], one_by_one[1])
+    assert batched[2] <= one_by_one[2]

@@ -58,6 +58,9 @@ def _quad_diagonal(ctx, indexed: bool) -> bool:
 
 @gl_function()
 def glBegin(ctx, mode):
+    mode = enum(mode)
+    if mode in _UNSUPPORTED_MODES:
+        _mode(mode)  # NotImplementedError, before anything changes
     ctx.checking = False  # PyOpenGL stops checking errors here, even if glBegin fails
     ctx.begin_mode = _mode(mode)
     ctx.in_begin = True
