@@ -85,48 +85,49 @@ def glEnd(ctx):
     ctx.submit(positions, tris, colors)
 
 
-# -- glVertex: the hot path, so no decorator -------------------------------------
+# -- glVertex: the hot path, so no decorator and one call deep -----------------------
 
 
-def _ctx():
-    ctx = _context._current
-    if ctx is None:
-        raise NoContext("no raster.gl context is current")
-    return ctx
+def _no_context():
+    raise NoContext("no raster.gl context is current")
 
 
-def _vertex(x, y, z, w):
-    ctx = _ctx()
-    if ctx.in_begin:  # outside glBegin/glEnd a vertex does nothing (GL leaves it undefined)
+# Outside glBegin/glEnd a vertex does nothing (GL leaves it undefined; Mesa ignores it).
+
+def glVertex2f(x, y):
+    ctx = _context._current or _no_context()
+    if ctx.in_begin:
+        ctx.begin_positions.append((float(x), float(y), 0.0, 1.0))
+        ctx.begin_colors.append(ctx.color)
+
+
+def glVertex3f(x, y, z):
+    ctx = _context._current or _no_context()
+    if ctx.in_begin:
+        ctx.begin_positions.append((float(x), float(y), float(z), 1.0))
+        ctx.begin_colors.append(ctx.color)
+
+
+def glVertex4f(x, y, z, w):
+    ctx = _context._current or _no_context()
+    if ctx.in_begin:
         ctx.begin_positions.append((float(x), float(y), float(z), float(w)))
         ctx.begin_colors.append(ctx.color)
 
 
-def glVertex2f(x, y):
-    _vertex(x, y, 0.0, 1.0)
-
-
-def glVertex3f(x, y, z):
-    _vertex(x, y, z, 1.0)
-
-
-def glVertex4f(x, y, z, w):
-    _vertex(x, y, z, w)
-
-
 def glVertex2fv(v):
     x, y = v
-    _vertex(x, y, 0.0, 1.0)
+    glVertex2f(x, y)
 
 
 def glVertex3fv(v):
     x, y, z = v
-    _vertex(x, y, z, 1.0)
+    glVertex3f(x, y, z)
 
 
 def glVertex4fv(v):
     x, y, z, w = v
-    _vertex(x, y, z, w)
+    glVertex4f(x, y, z, w)
 
 
 glVertex2d, glVertex3d, glVertex4d = glVertex2f, glVertex3f, glVertex4f
@@ -138,11 +139,11 @@ def glVertex(*args):
     if len(args) == 1:
         args = tuple(args[0])
     if len(args) == 2:
-        _vertex(args[0], args[1], 0.0, 1.0)
+        glVertex2f(*args)
     elif len(args) == 3:
-        _vertex(args[0], args[1], args[2], 1.0)
+        glVertex3f(*args)
     elif len(args) == 4:
-        _vertex(*args)
+        glVertex4f(*args)
     else:
         raise TypeError(f"glVertex takes 2, 3 or 4 coordinates, got {len(args)}")
 
@@ -151,18 +152,24 @@ def glVertex(*args):
 
 
 def _color(r, g, b, a, operation, args):
-    ctx = _ctx()
+    ctx = _context._current or _no_context()
     ctx.color = (float(r), float(g), float(b), float(a))
     if ctx.error:
         raise_pending(ctx, operation, args)
 
 
 def glColor3f(red, green, blue):
-    _color(red, green, blue, 1.0, glColor3f, (red, green, blue))
+    ctx = _context._current or _no_context()
+    ctx.color = (float(red), float(green), float(blue), 1.0)
+    if ctx.error:  # PyOpenGL checks glColor outside glBegin/glEnd
+        raise_pending(ctx, glColor3f, (red, green, blue))
 
 
 def glColor4f(red, green, blue, alpha):
-    _color(red, green, blue, alpha, glColor4f, (red, green, blue, alpha))
+    ctx = _context._current or _no_context()
+    ctx.color = (float(red), float(green), float(blue), float(alpha))
+    if ctx.error:
+        raise_pending(ctx, glColor4f, (red, green, blue, alpha))
 
 
 def glColor3fv(v):
