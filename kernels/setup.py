@@ -41,20 +41,23 @@ def _snap(v):
 
 
 @njit(inline="always")
-def _edge(xa, ya, xb, yb, edges, t, k):
-    """Edge a->b as E(x, y) = A x + B y + C over integer pixel coordinates."""
+def _edge(xa, ya, xb, yb, edge_ab, edge_c, t, k):
+    """Edge a->b as E = A X + B Y + C over fixed-point X, Y; stored for pixel centres.
+
+    ``edge_ab`` keeps A and B (26 bits: int32); ``edge_c`` the value at the
+    centre of pixel (0, 0), A 128 + B 128 + C, so that the edge at pixel
+    (x, y) is ``256 A x + 256 B y + edge_c`` (50 bits: int64).
+    """
     a = ya - yb
     b = xb - xa
-    c = -(a * xa + b * ya)
-    # At the centre of pixel (x, y): A (256 x + 128) + B (256 y + 128) + C.
-    c += (a + b) * HALF
+    c = -(a * xa + b * ya) + (a + b) * HALF
     dy = yb - ya
     dx = xb - xa
     if not (dy < 0 or (dy == 0 and dx > 0)):
         c -= 1
-    edges[t, 3 * k + 0] = a * ONE
-    edges[t, 3 * k + 1] = b * ONE
-    edges[t, 3 * k + 2] = c
+    edge_ab[t, 2 * k + 0] = a
+    edge_ab[t, 2 * k + 1] = b
+    edge_c[t, k] = c
 
 
 @njit(inline="always")
@@ -76,19 +79,19 @@ def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, cull, front_ccw,
-          perspective, valid, front, bbox, edges, zplane, bary, attr, flat_color):
-    """One row per triangle; ``valid[t] = 0`` for skipped, culled, empty ones.
+          valid, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
+    """One row per triangle; ``valid[t] = 0`` for skipped, culled and empty ones.
 
     ``rect`` = (x0, y0, x1, y1) pixel bounds (inclusive-exclusive) of what may
-    be drawn: framebuffer, viewport and scissor intersected.  ``attrs`` is
-    (V, Ka) float32 per-vertex attributes; ``attr`` (T, 3, K) receives one
-    side's K of them (the back side's, columns K..2K, for back faces when
-    ``two_side``) as the value at vertex 0 and the differences to vertices 1
-    and 2.  ``flat_color`` is the packed colour of the provoking vertex, its
-    rgba in the first four columns plus, when ``secondary``, the specular rgb
-    in the next three.  ``bary`` holds three planes: 1/w (constant 1 if not
-    ``perspective``) and lambda_1/w_1, lambda_2/w_2, whose ratios to the first
-    are the perspective-correct barycentrics.
+    be drawn: framebuffer, viewport and scissor intersected.  ``verts`` gets
+    the vertex indices in counter-clockwise order, so the raster kernel reads
+    attributes from ``attrs`` (V, Ka) itself and nothing per triangle is
+    copied that a vertex already holds.  ``inv_area`` is 1 / (twice the
+    area) in fixed-point units: an edge value times it is the barycentric
+    of the opposite vertex.  ``flat_color`` is the packed colour of the
+    provoking vertex: rgba in the first four columns of its side (the back
+    side, columns K..2K, for back faces when ``two_side``, K = Ka / 2) plus,
+    when ``secondary``, the specular rgb in the next three.
     """
     for t in prange(triangles.shape[0]):
         valid[t] = 0
@@ -112,6 +115,13 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
         y1 = _snap(fy1)
         x2 = _snap(fx2)
         y2 = _snap(fy2)
+        # Pixels whose centres may be inside: ceil((min - 128) / 256) .. floor((max - 128) / 256).
+        bx0 = max((min(x0, x1, x2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[0])
+        by0 = max((min(y0, y1, y2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[1])
+        bx1 = min((max(x0, x1, x2) - HALF) >> SUBPIXEL_BITS, rect[2] - 1)
+        by1 = min((max(y0, y1, y2) - HALF) >> SUBPIXEL_BITS, rect[3] - 1)
+        if bx0 > bx1 or by0 > by1:
+            continue  # no pixel centre in reach: most triangles of a dense mesh end here
         area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
         if area == 0:
             continue
@@ -123,50 +133,24 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
             x1, x2 = x2, x1
             y1, y2 = y2, y1
             area = -area
-        # Pixels whose centres may be inside: ceil((min - 128) / 256) .. floor((max - 128) / 256).
-        bx0 = max((min(x0, x1, x2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[0])
-        by0 = max((min(y0, y1, y2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[1])
-        bx1 = min((max(x0, x1, x2) - HALF) >> SUBPIXEL_BITS, rect[2] - 1)
-        by1 = min((max(y0, y1, y2) - HALF) >> SUBPIXEL_BITS, rect[3] - 1)
-        if bx0 > bx1 or by0 > by1:
-            continue
         valid[t] = 1
         front[t] = is_front
         bbox[t, 0] = bx0
         bbox[t, 1] = by0
         bbox[t, 2] = bx1
         bbox[t, 3] = by1
-        _edge(x1, y1, x2, y2, edges, t, 0)  # opposite vertex 0: lambda_0
-        _edge(x2, y2, x0, y0, edges, t, 1)  # opposite vertex 1: lambda_1
-        _edge(x0, y0, x1, y1, edges, t, 2)  # opposite vertex 2: lambda_2
-        # Planes are set up from the snapped positions, in pixels.
-        px0 = x0 / ONE
-        py0 = y0 / ONE
-        px1 = x1 / ONE
-        py1 = y1 / ONE
-        px2 = x2 / ONE
-        py2 = y2 / ONE
-        inv_area = ONE * ONE / area
-        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2],
-               px0, py0, px1, py1, px2, py2, inv_area, zplane, t, 0)
-        if perspective:
-            q0 = pos_window[i0, 3]
-            q1 = pos_window[i1, 3]
-            q2 = pos_window[i2, 3]
-        else:
-            q0 = 1.0
-            q1 = 1.0
-            q2 = 1.0
-        _plane(q0, q1, q2, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 0)
-        _plane(0.0, q1, 0.0, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 1)
-        _plane(0.0, 0.0, q2, px0, py0, px1, py1, px2, py2, inv_area, bary, t, 2)
-        width = attr.shape[2]
+        verts[t, 0] = i0
+        verts[t, 1] = i1
+        verts[t, 2] = i2
+        _edge(x1, y1, x2, y2, edge_ab, edge_c, t, 0)  # opposite vertex 0: lambda_0
+        _edge(x2, y2, x0, y0, edge_ab, edge_c, t, 1)  # opposite vertex 1: lambda_1
+        _edge(x0, y0, x1, y1, edge_ab, edge_c, t, 2)  # opposite vertex 2: lambda_2
+        inv_area[t] = 1.0 / area
+        # The depth plane is set up from the snapped positions, in pixels, in float64.
+        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE,
+               x2 / ONE, y2 / ONE, ONE * ONE / area, zplane, t, 0)
+        width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
         off = width if (two_side and not is_front) else 0
-        for c in range(width):
-            a0 = attrs[i0, off + c]
-            attr[t, 0, c] = a0
-            attr[t, 1, c] = attrs[i1, off + c] - a0
-            attr[t, 2, c] = attrs[i2, off + c] - a0
         p = provoking[t]
         packed = np.uint32(0)
         for c in range(min(width, 4)):

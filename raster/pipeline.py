@@ -40,16 +40,46 @@ _CULL = {None: setup_kernel.CULL_NONE, "back": setup_kernel.CULL_BACK,
 
 
 class Setup(NamedTuple):
-    """Setup's output: one row per triangle, contiguous arrays."""
+    """Setup's output: one row per triangle, contiguous arrays (about 110 bytes a triangle).
+
+    Attributes stay with the vertices; the raster kernel reads them through
+    ``verts``, so a row holds only what the triangle itself adds.
+    """
 
     valid: np.ndarray  # (T,) uint8: drawn at all
     front: np.ndarray  # (T,) uint8: front-facing
-    bbox: np.ndarray  # (T, 4) int64 pixel box x0, y0, x1, y1 (inclusive), clipped to the draw rect
-    edges: np.ndarray  # (T, 9) int64 A, B, C of the three edge functions over pixel coordinates
+    bbox: np.ndarray  # (T, 4) int32 pixel box x0, y0, x1, y1 (inclusive), clipped to the draw rect
+    edge_ab: np.ndarray  # (T, 6) int32 A, B of the three edge functions, fixed-point units
+    edge_c: np.ndarray  # (T, 3) int64 their values at the centre of pixel (0, 0)
     zplane: np.ndarray  # (T, 3) float64 window depth plane over pixel coordinates
-    bary: np.ndarray  # (T, 9) float64 planes 1/w, lambda1/w1, lambda2/w2
-    attr: np.ndarray  # (T, 3, K) float32 attributes at vertex 0 and differences to vertices 1 and 2
+    inv_area: np.ndarray  # (T,) float64 1 / (twice the area) in fixed-point units
+    verts: np.ndarray  # (T, 3) int32 vertex indices, counter-clockwise
     flat_color: np.ndarray  # (T,) uint32 packed colour of the provoking vertex
+
+
+class _Workspace:
+    """Setup's arrays kept from draw to draw and grown as needed.
+
+    A fresh 100 MB per frame for a 1M-triangle mesh costs its page faults
+    again every frame; reusing the memory does not.  Draws run one at a time.
+    """
+
+    def __init__(self):
+        self.arrays = {}
+
+    def get(self, name, shape, dtype):
+        arr = self.arrays.get(name)
+        n = int(np.prod(shape))
+        if arr is None or arr.size < n or arr.dtype != dtype:
+            arr = np.empty(max(n, 1024), dtype=dtype)
+            self.arrays[name] = arr
+        return arr[:n].reshape(shape)
+
+    def release(self):
+        self.arrays.clear()
+
+
+workspace = _Workspace()
 
 
 def window_transform(viewport, depth_range) -> np.ndarray:
@@ -238,20 +268,22 @@ def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
             out_skip.view(np.uint8), pos_window, colors)
 
 
-def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state, perspective) -> Setup:
+def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state) -> Setup:
     t = len(tris)
+    ws = workspace
     out = Setup(
-        valid=np.empty(t, dtype=np.uint8),
-        front=np.empty(t, dtype=np.uint8),
-        bbox=np.empty((t, 4), dtype=np.int64),
-        edges=np.empty((t, 9), dtype=np.int64),
-        zplane=np.empty((t, 3)),
-        bary=np.empty((t, 9)),
-        attr=np.empty((t, 3, shading.width), dtype=np.float32),
-        flat_color=np.empty(t, dtype=np.uint32),
+        valid=ws.get("valid", (t,), np.uint8),
+        front=ws.get("front", (t,), np.uint8),
+        bbox=ws.get("bbox", (t, 4), np.int32),
+        edge_ab=ws.get("edge_ab", (t, 6), np.int32),
+        edge_c=ws.get("edge_c", (t, 3), np.int64),
+        zplane=ws.get("zplane", (t, 3), np.float64),
+        inv_area=ws.get("inv_area", (t,), np.float64),
+        verts=ws.get("verts", (t, 3), np.int32),
+        flat_color=ws.get("flat_color", (t,), np.uint32),
     )
     setup_kernel.setup(tris, provoking, skip, pos_window, shading.attrs, shading.two_side, shading.secondary,
-                       rect, _CULL[state.cull_face], state.front_face == "ccw", perspective, *out)
+                       rect, _CULL[state.cull_face], state.front_face == "ccw", *out)
     return out
 
 
@@ -275,13 +307,14 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     # Lit colours vary over a triangle even where the vertex colours are all one.
     varying = per_vertex or state.lighting is not None
     smooth = varying and state.shade_model == "smooth"
-    s = setup_triangles(tris, provoking, skip, pos_window, shading, rect, state, perspective)
+    s = setup_triangles(tris, provoking, skip, pos_window, shading, rect, state)
     tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
     tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
     if len(tiles) == 0:
         return
     key = feature_key(state, smooth, perspective)
     two_side = state.lighting is not None and state.lighting.two_side
-    raster_kernel.rasterize(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edges, s.zplane,
-                            s.bary, s.attr, s.flat_color, s.front, two_side, shading.lights, shading.material,
-                            shading.model, shading.cm, fb.color, fb.depth)
+    raster_kernel.rasterize(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane,
+                            s.inv_area, s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width,
+                            two_side, shading.lights, shading.material, shading.model, shading.cm,
+                            fb.color, fb.depth)
