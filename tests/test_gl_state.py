@@ -735,3 +735,34 @@ def test_batching_draws_the_same_picture_as_drawing_each_at_once(draws):
     np.testing.assert_array_equal(batched[0], one_by_one[0])
     np.testing.assert_array_equal(batched[1], one_by_one[1])
     assert batched[2] <= one_by_one[2]
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.floats(-720, 720), st.tuples(*[st.floats(-1e3, 1e3)] * 3), st.tuples(*[st.floats(-1e3, 1e3)] * 3))
+def test_translate_rotate_scale_equal_raster_transform(angle, axis, v):
+    from raster import transform
+
+    with gl.Context(2, 2):
+        gl.glTranslated(*v)
+        gl.glRotated(angle, *axis)
+        gl.glScaled(*v)
+        got = _top()
+    expect = transform.translate(*v)
+    if any(a != 0 for a in axis):  # GL and raster.transform agree but for the zero axis
+        expect = expect @ transform.rotate(angle, *axis)
+    expect = expect @ transform.scale(*v)
+    np.testing.assert_allclose(got, expect, rtol=1e-12, atol=1e-12 * (1 + np.abs(expect).max()))
+
+
+def test_non_finite_matrix_arguments_give_non_finite_matrices(ctx, drawn):
+    gl.glPushMatrix()
+    gl.glTranslated(np.inf, 0, 0)
+    assert np.isinf(_top()[0, 3])
+    gl.glPopMatrix()
+    gl.glPushMatrix()
+    gl.glRotated(np.nan, 0, 0, 1)
+    assert np.isnan(_top()).any()
+    _tri(gl.GL_TRIANGLES, [(0, 0, 0), (1, 0, 0), (0, 1, 0)])  # draws nothing, raises nothing
+    gl.glPopMatrix()
+    gl.glFlush()
+    assert drawn == []

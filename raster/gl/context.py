@@ -104,7 +104,7 @@ class ClientArray:
 class _Segment:
     eye_from_object: np.ndarray  # (4, 4) float64
     positions: np.ndarray  # (N, 4) float64, object space
-    colors: np.ndarray | None  # (N, 4) float32 clamped, or None for ``color``
+    colors: np.ndarray | None  # (N, 4) float32, not yet clamped (the context's own copy), or None
     color: tuple  # the constant colour when ``colors`` is None (clamped)
     triangles: np.ndarray  # (M, 3) int64 into this segment's vertices
 
@@ -273,8 +273,8 @@ class Context:
             self._batch_state = self._draw_state()
         if isinstance(colors, tuple):
             seg = _Segment(mv.copy(), positions, None, _clamp_color(colors), triangles)
-        else:
-            seg = _Segment(mv.copy(), positions, _clamp_colors(colors), None, triangles)
+        else:  # clamped at flush, over the whole batch at once
+            seg = _Segment(mv.copy(), positions, colors, None, triangles)
         self._segments.append(seg)
 
     def _draw_state(self) -> DrawState:
@@ -328,7 +328,7 @@ class Context:
                     parts.append(np.broadcast_to(np.asarray(s.color, np.float32), (len(s.positions), 4)))
                 else:
                     parts.append(s.colors)
-            colors = np.ascontiguousarray(np.concatenate(parts), dtype=np.float32)
+            colors = _clamp_colors(np.concatenate(parts) if len(parts) > 1 else parts[0])
 
         self.pipeline_draws += 1
         self.segments_drawn += len(segments)
@@ -346,5 +346,7 @@ def _clamp_color(rgba) -> tuple:
 
 
 def _clamp_colors(colors: np.ndarray) -> np.ndarray:
-    colors = np.nan_to_num(np.asarray(colors, dtype=np.float32), nan=1.0, posinf=1.0, neginf=0.0)
-    return np.clip(colors, 0.0, 1.0)
+    """Clamped to [0, 1] as a new contiguous float32 array, NaN as 1 (see _clamp_color)."""
+    out = np.clip(colors, 0.0, 1.0, dtype=np.float32)
+    out[np.isnan(out)] = 1.0
+    return out

@@ -290,16 +290,25 @@ def _arrays_draw(ctx, mode, count, triangles):
     spec = ctx.arrays.get(c.GL_VERTEX_ARRAY)
     if not ctx.client_enabled[c.GL_VERTEX_ARRAY] or spec is None or len(triangles) == 0:
         return  # nothing to draw (Mesa draws nothing without a vertex array, and no error)
+    # Copies: the draw is deferred, and GL reads the arrays at the call.
     rows = _rows(spec, count)
-    positions = np.zeros((count, 4), dtype=np.float64)
-    positions[:, 3] = 1.0
-    positions[:, : spec.size] = rows
+    if spec.size == 4:
+        positions = rows.astype(np.float64)
+    else:
+        positions = np.empty((count, 4), dtype=np.float64)
+        positions[:, : spec.size] = rows
+        positions[:, spec.size:] = (0.0, 1.0)[spec.size - 2:]
     colors = ctx.color
     cspec = ctx.arrays.get(c.GL_COLOR_ARRAY)
     if ctx.client_enabled[c.GL_COLOR_ARRAY] and cspec is not None:
         crows = _rows(cspec, count)
-        colors = np.ones((count, 4), dtype=np.float32)
-        colors[:, : cspec.size] = crows / _COLOR_TYPES[cspec.gl_type][1]
+        scale = _COLOR_TYPES[cspec.gl_type][1]
+        if cspec.size == 4 and scale == 1.0:
+            colors = crows.astype(np.float32)
+        else:
+            colors = np.empty((count, 4), dtype=np.float32)
+            colors[:, 3] = 1.0
+            np.multiply(crows, np.float32(1.0 / scale), out=colors[:, : cspec.size], casting="unsafe")
     ctx.submit(positions, triangles, colors)
 
 

@@ -14,11 +14,21 @@ GL_STACK_OVERFLOW, a pop of the last matrix GL_STACK_UNDERFLOW, glFrustum
 with ``near <= 0``, ``far <= 0``, ``left == right``, ``bottom == top`` or
 ``near == far`` and glOrtho with equal bounds GL_INVALID_VALUE; glRotate
 about a zero axis leaves the matrix unchanged.  Arguments that are not
-finite, or that overflow, give a matrix of NaN (which draws nothing).
+finite make NaN or infinite entries, as on Mesa, and so does a frustum or
+ortho box whose matrix overflows (a matrix of NaN); either draws nothing.
+
+glTranslate, glScale and glRotate are the calls a scene makes per object,
+so they are applied here in closed form (a column update, a column scale,
+GL's rotation matrix) rather than through ``raster.transform``, whose
+argument checks cost tens of microseconds a call and refuse the
+non-finite values GL accepts; ``tests/test_gl_state.py`` checks them
+against ``raster.transform``.
 """
 
 from __future__ import annotations
 
+import contextlib
+import math
 
 import numpy as np
 
@@ -46,7 +56,7 @@ def _safely(build, *args) -> np.ndarray:
 
 
 def _f32(values):
-    return [float(np.float32(v)) for v in values]
+    return np.array(values, dtype=np.float32).tolist()
 
 
 def _matrix_arg(m, dtype) -> np.ndarray:
@@ -58,8 +68,12 @@ def _matrix_arg(m, dtype) -> np.ndarray:
 
 
 def _multiply(ctx, m: np.ndarray) -> None:
-    with np.errstate(all="ignore"):
-        ctx.set_matrix(ctx.stack[-1] @ m)
+    top = ctx.stack[-1]
+    if np.isfinite(m).all():
+        ctx.set_matrix(top @ m)
+    else:
+        with np.errstate(all="ignore"):
+            ctx.set_matrix(top @ m)
 
 
 @gl_function()
@@ -108,18 +122,42 @@ def glPopMatrix(ctx):
     stack.pop()
 
 
+def _quiet(*values):
+    """Silence numpy's warnings where non-finite arguments make NaN (as on Mesa)."""
+    return contextlib.nullcontext() if all(math.isfinite(v) for v in values) else np.errstate(all="ignore")
+
+
 def _translate(ctx, x, y, z):
-    _multiply(ctx, _safely(transform.translate, x, y, z))
+    top = ctx.stack[-1]
+    m = top.copy()
+    with _quiet(x, y, z):
+        m[:, 3] = top[:, 0] * x + top[:, 1] * y + top[:, 2] * z + top[:, 3]
+    ctx.set_matrix(m)
 
 
 def _scale(ctx, x, y, z):
-    _multiply(ctx, _safely(transform.scale, x, y, z))
+    with _quiet(x, y, z):
+        ctx.set_matrix(ctx.stack[-1] * np.array([x, y, z, 1.0]))
 
 
 def _rotate(ctx, angle, x, y, z):
+    """GL's rotation by ``angle`` degrees about the normalised axis (x, y, z)."""
     if x == 0 and y == 0 and z == 0:
         return  # Mesa leaves the matrix as it is
-    _multiply(ctx, _safely(transform.rotate, angle, x, y, z))
+    if not all(math.isfinite(v) for v in (angle, x, y, z)):
+        _multiply(ctx, _NAN)
+        return
+    norm = math.hypot(x, y, z)
+    x, y, z = x / norm, y / norm, z / norm
+    a = math.radians(angle)
+    c, s = math.cos(a), math.sin(a)
+    t = 1.0 - c
+    _multiply(ctx, np.array([
+        [x * x * t + c, x * y * t - z * s, x * z * t + y * s, 0.0],
+        [y * x * t + z * s, y * y * t + c, y * z * t - x * s, 0.0],
+        [z * x * t - y * s, z * y * t + x * s, z * z * t + c, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ]))
 
 
 @gl_function()
