@@ -2,8 +2,8 @@
 
 raster: a fresh process (``bench.probe memory``) compiles on a small torus,
 resets its peak, builds the scene and draws it, and reports ``VmHWM``.
-llvmpipe: ``time_frames``'s ``peak_rss`` from Mesa's worker, reset before
-the same setup.  Both include their process's baseline (interpreter, numpy,
+llvmpipe: ``time_frames``'s ``peak_rss`` from a fresh Mesa worker, reset
+before the same setup.  Both include their process's baseline (interpreter, numpy,
 numba or PyOpenGL), given in the notes.
 """
 
@@ -20,6 +20,9 @@ def mesa_memory(width, height, triangles, frames=2):
         return None, None, None
     import statistics
 
+    # A fresh worker: one that drew a bigger scene before keeps that memory (the
+    # allocator does not return it), which would inflate this scene's baseline.
+    mesa.shutdown()
     t = mesa.time_frames(scenes.mesh_frame, width, height, frames=frames, warmup=1, threads=2,
                          args=(triangles,), setup=scenes.mesh_setup)
     return t.peak_rss, t.rss_before, statistics.median(t)
