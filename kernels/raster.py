@@ -31,25 +31,68 @@ def _perspective(l1, l2, q0, dq1, dq2, q1, q2):
     return l1 * q1 * inv, l2 * q2 * inv
 
 
-@njit(cache=True, error_model="numpy")
-def _cover_block(key, dtile, base, e0, e1, e2, a0, a1, a2, b0, b1, b2, lo_x, hi_x, lo_y, hi_y,
-                 z0, zx, zy, l10, l1x, l1y, l20, l2x, l2y, q0, dq1, dq2, q1, q2, mask, w1, w2):
-    """Coverage, depth test and write, barycentrics: returns how many pixels passed.
+# Per-block parameters travel in two small per-thread arrays (PE: float64 edges and
+# bounds, PF: float32 planes): a call of more than 30 arguments is compiled by
+# Python as f(*args), which Numba cannot inline, and scalars by the dozen cost
+# more to pass than the block costs to draw.
+PE_E, PE_A, PE_B, PE_LO_X, PE_HI_X, PE_LO_Y, PE_HI_Y = 0, 3, 6, 9, 10, 11, 12
+PE_WIDTH = 13
+PF_Z, PF_L1, PF_L2, PF_Q = 0, 3, 6, 9  # value at the block corner, step in x, step in y; q0, dq1, dq2, q1, q2
+PF_WIDTH = 14
 
-    One loop of 64 iterations with no remainder, so that LLVM vectorises it.
+
+@njit(inline="always")
+def _cover_block(key, edges, dblock, pe, pf, mask, w1, w2):
+    """Coverage, depth test and write, barycentrics of one block, into ``mask``, ``w1``, ``w2``.
+
+    One loop of 64 iterations with no remainder, so that LLVM vectorises it;
+    ``edges`` is loop-invariant, so a block wholly inside the triangle runs an
+    unswitched copy without edge tests.  The edge functions are evaluated in
+    float64: their values stay below 2**51 (kernels.setup), where float64 is
+    exact, and float64 lanes vectorise four times better than int64
+    multiplies here (measured).
     """
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
-    passed = 0
-    # Index a view of the block, not the tile at base + k: an index LLVM cannot prove
-    # non-negative carries Numba's wraparound select, which stops vectorisation.
-    dblock = dtile[base:base + BLOCK_PIXELS]
+    fe0 = pe[PE_E]
+    fe1 = pe[PE_E + 1]
+    fe2 = pe[PE_E + 2]
+    fa0 = pe[PE_A]
+    fa1 = pe[PE_A + 1]
+    fa2 = pe[PE_A + 2]
+    fb0 = pe[PE_B]
+    fb1 = pe[PE_B + 1]
+    fb2 = pe[PE_B + 2]
+    lo_x = pe[PE_LO_X]
+    hi_x = pe[PE_HI_X]
+    lo_y = pe[PE_LO_Y]
+    hi_y = pe[PE_HI_Y]
+    z0 = pf[PF_Z]
+    zx = pf[PF_Z + 1]
+    zy = pf[PF_Z + 2]
+    l10 = pf[PF_L1]
+    l1x = pf[PF_L1 + 1]
+    l1y = pf[PF_L1 + 2]
+    l20 = pf[PF_L2]
+    l2x = pf[PF_L2 + 1]
+    l2y = pf[PF_L2 + 2]
+    q0 = pf[PF_Q]
+    dq1 = pf[PF_Q + 1]
+    dq2 = pf[PF_Q + 2]
+    q1 = pf[PF_Q + 3]
+    q2 = pf[PF_Q + 4]
     for k in range(BLOCK_PIXELS):
         i = k & (BLOCK - 1)
         j = k >> 3
         fi = np.float32(i)
         fj = np.float32(j)
-        inside = ((e0 + a0 * i + b0 * j) | (e1 + a1 * i + b1 * j) | (e2 + a2 * i + b2 * j)) >= 0
-        inside = inside & (i >= lo_x) & (i <= hi_x) & (j >= lo_y) & (j <= hi_y)
+        di = np.float64(i)
+        dj = np.float64(j)
+        if edges:
+            inside = ((fe0 + fa0 * di + fb0 * dj >= 0.0) & (fe1 + fa1 * di + fb1 * dj >= 0.0)
+                      & (fe2 + fa2 * di + fb2 * dj >= 0.0))
+            inside = inside & (di >= lo_x) & (di <= hi_x) & (dj >= lo_y) & (dj <= hi_y)
+        else:
+            inside = True
         z = min(max(z0 + zx * fi + zy * fj, np.float32(0.0)), np.float32(1.0))
         stored = dblock[k]
         if key & K.DEPTH_TEST:
@@ -59,7 +102,6 @@ def _cover_block(key, dtile, base, e0, e1, e2, a0, a1, a2, b0, b1, b2, lo_x, hi_
         if key & K.DEPTH_WRITE:
             dblock[k] = z if ok else stored
         mask[k] = ok
-        passed += ok
         if key & (K.INTERP_COLOR | K.PHONG):
             v1 = l10 + l1x * fi + l1y * fj
             v2 = l20 + l2x * fi + l2y * fj
@@ -67,7 +109,15 @@ def _cover_block(key, dtile, base, e0, e1, e2, a0, a1, a2, b0, b1, b2, lo_x, hi_
                 v1, v2 = _perspective(v1, v2, q0, dq1, dq2, q1, q2)
             w1[k] = v1
             w2[k] = v2
-    return passed
+
+
+@njit(inline="always")
+def _any(mask):
+    """Whether any pixel of the block passed (a separate loop: a count inside the block loop halved its speed)."""
+    r = False
+    for k in range(BLOCK_PIXELS):
+        r |= mask[k]
+    return r
 
 
 @njit(inline="always")
@@ -116,9 +166,8 @@ def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color
 
 
 @njit(cache=True, error_model="numpy")
-def _color_block(key, ctile, base, mask, w1, w2, attr, flat):
+def _color_block(key, cblock, mask, w1, w2, attr, flat):
     """Gouraud or flat colour of the pixels that passed (a second, vectorisable loop)."""
-    cblock = ctile[base:base + BLOCK_PIXELS]
     for k in range(BLOCK_PIXELS):
         col = _color_at(key, attr, w1[k], w2[k], flat)
         cblock[k] = col if mask[k] else cblock[k]
@@ -209,6 +258,8 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         point = np.empty(6)
         vcolor = np.ones(4)
         lit = np.empty(7)
+        pe = np.empty(PE_WIDTH)
+        pf = np.empty(PF_WIDTH, dtype=np.float32)
         for n in range(tile_start[tile], tile_start[tile + 1]):
             t = tile_tris[n]
             x0 = max(bbox[t, 0] - ox, 0)
@@ -251,14 +302,31 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                                 za, zb, zc, ia, q0, dq1, dq2, q1, q2, attr_t, flat,
                                 side, lights, material, model, cm, point, vcolor, lit)
                 continue
-            # An edge's largest value over a block is at the corner its gradient points to.
+            # An edge's largest and smallest values over a block are at the corners its gradient
+            # points to and away from.
             m0 = max(a0, 0) * (BLOCK - 1) + max(b0, 0) * (BLOCK - 1)
             m1 = max(a1, 0) * (BLOCK - 1) + max(b1, 0) * (BLOCK - 1)
             m2 = max(a2, 0) * (BLOCK - 1) + max(b2, 0) * (BLOCK - 1)
-            l1x = np.float32(a1 * ia)
-            l1y = np.float32(b1 * ia)
-            l2x = np.float32(a2 * ia)
-            l2y = np.float32(b2 * ia)
+            n0 = min(a0, 0) * (BLOCK - 1) + min(b0, 0) * (BLOCK - 1)
+            n1 = min(a1, 0) * (BLOCK - 1) + min(b1, 0) * (BLOCK - 1)
+            n2 = min(a2, 0) * (BLOCK - 1) + min(b2, 0) * (BLOCK - 1)
+            pe[PE_A] = a0
+            pe[PE_A + 1] = a1
+            pe[PE_A + 2] = a2
+            pe[PE_B] = b0
+            pe[PE_B + 1] = b1
+            pe[PE_B + 2] = b2
+            pf[PF_Z + 1] = za
+            pf[PF_Z + 2] = zb
+            pf[PF_L1 + 1] = a1 * ia
+            pf[PF_L1 + 2] = b1 * ia
+            pf[PF_L2 + 1] = a2 * ia
+            pf[PF_L2 + 2] = b2 * ia
+            pf[PF_Q] = q0
+            pf[PF_Q + 1] = dq1
+            pf[PF_Q + 2] = dq2
+            pf[PF_Q + 3] = q1
+            pf[PF_Q + 4] = q2
             for by in range(y0 // BLOCK, y1 // BLOCK + 1):
                 py = oy + by * BLOCK
                 for bx in range(x0 // BLOCK, x1 // BLOCK + 1):
@@ -269,19 +337,30 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                     if e0 + m0 < 0 or e1 + m1 < 0 or e2 + m2 < 0:
                         continue
                     base = (by * BLOCKS_PER_TILE + bx) * BLOCK_PIXELS
-                    passed = _cover_block(
-                        key, dtile, base, e0, e1, e2, a0, a1, a2, b0, b1, b2,
-                        x0 - bx * BLOCK, x1 - bx * BLOCK, y0 - by * BLOCK, y1 - by * BLOCK,
-                        np.float32(za * px + zb * py + zc), np.float32(za), np.float32(zb),
-                        np.float32(e1 * ia), l1x, l1y, np.float32(e2 * ia), l2x, l2y,
-                        q0, dq1, dq2, q1, q2, mask, w1, w2)
-                    if passed == 0:
+                    lo_x = x0 - bx * BLOCK
+                    hi_x = x1 - bx * BLOCK
+                    lo_y = y0 - by * BLOCK
+                    hi_y = y1 - by * BLOCK
+                    full = (e0 + n0 >= 0 and e1 + n1 >= 0 and e2 + n2 >= 0 and lo_x <= 0 and lo_y <= 0
+                            and hi_x >= BLOCK - 1 and hi_y >= BLOCK - 1)
+                    pe[PE_E] = e0
+                    pe[PE_E + 1] = e1
+                    pe[PE_E + 2] = e2
+                    pe[PE_LO_X] = lo_x
+                    pe[PE_HI_X] = hi_x
+                    pe[PE_LO_Y] = lo_y
+                    pe[PE_HI_Y] = hi_y
+                    pf[PF_Z] = za * px + zb * py + zc
+                    pf[PF_L1] = e1 * ia
+                    pf[PF_L2] = e2 * ia
+                    _cover_block(key, not full, dtile[base:base + BLOCK_PIXELS], pe, pf, mask, w1, w2)
+                    if not _any(mask):
                         continue
                     if key & K.PHONG:
                         _phong_block(key, ctile, base, mask, w1, w2, attr_t, side, lights, material,
                                      model, cm, point, vcolor, lit)
                     else:
-                        _color_block(key, ctile, base, mask, w1, w2, attr_t, flat)
+                        _color_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, flat)
 
 
 @njit(cache=True)
@@ -312,3 +391,11 @@ def rasterize(key, *args):
         if getattr(sig[0], "literal_value", None) == key:
             _variants[key] = cres.entry_point
     return None
+
+
+def rasterize_generic(key, *args):
+    """The same kernel with ``key`` an ordinary int64: every feature compiled in, chosen at run time.
+
+    Only for measuring what specialisation buys (bench); results are identical.
+    """
+    raster_tiles(key, *args)

@@ -287,8 +287,13 @@ def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, s
     return out
 
 
-def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None) -> None:
-    """Render one batch of triangles into ``fb`` (see the module docstring)."""
+def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None, *,
+         specialised: bool = True) -> None:
+    """Render one batch of triangles into ``fb`` (see the module docstring).
+
+    ``specialised=False`` runs the raster kernel compiled with every feature
+    in and the key tested at run time, for measuring what specialisation buys.
+    """
     state.validate()
     pos = _positions(positions)
     tris = _triangles(triangles, len(pos))
@@ -314,7 +319,7 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
         return
     key = feature_key(state, smooth, perspective)
     two_side = state.lighting is not None and state.lighting.two_side
-    raster_kernel.rasterize(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane,
-                            s.inv_area, s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width,
-                            two_side, shading.lights, shading.material, shading.model, shading.cm,
-                            fb.color, fb.depth)
+    run = raster_kernel.rasterize if specialised else raster_kernel.rasterize_generic
+    run(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane, s.inv_area,
+        s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width, two_side, shading.lights,
+        shading.material, shading.model, shading.cm, fb.color, fb.depth)
