@@ -28,15 +28,18 @@ from .errors import Error, GLError, NoContext, gluErrorString
 from .geometry import *  # noqa: F401,F403
 from .geometry import __all__ as _geometry
 from .glu import gluLookAt, gluOrtho2D, gluPerspective
+from .lighting import *  # noqa: F401,F403
+from .lighting import __all__ as _lighting
 from .matrices import *  # noqa: F401,F403
 from .matrices import __all__ as _matrices
 from .pixels import *  # noqa: F401,F403
 from .pixels import __all__ as _pixels
 from .settings import *  # noqa: F401,F403
 from .settings import __all__ as _settings
+from .constants import GL_PHONG_RASTER  # noqa: F401 - raster's extension, not in __all__ (docs/gl.md)
 
 __all__ = [
     "Context", "current_context", "Error", "GLError", "NoContext",
     "gluLookAt", "gluPerspective", "gluOrtho2D", "gluErrorString",
-    *_constants, *_geometry, *_matrices, *_pixels, *_settings,
+    *_constants, *_geometry, *_lighting, *_matrices, *_pixels, *_settings,
 ]

@@ -189,4 +189,41 @@ GL_RENDERER = 0x1F01
 GL_VERSION = 0x1F02
 GL_EXTENSIONS = 0x1F03
 
-__all__ = [name for name in dir() if name.startswith("GL_")]
+# -- lighting and materials ----------------------------------------------------------------
+GL_AMBIENT = 0x1200
+GL_DIFFUSE = 0x1201
+GL_SPECULAR = 0x1202
+GL_POSITION = 0x1203
+GL_SPOT_DIRECTION = 0x1204
+GL_SPOT_EXPONENT = 0x1205
+GL_SPOT_CUTOFF = 0x1206
+GL_CONSTANT_ATTENUATION = 0x1207
+GL_LINEAR_ATTENUATION = 0x1208
+GL_QUADRATIC_ATTENUATION = 0x1209
+GL_EMISSION = 0x1600
+GL_SHININESS = 0x1601
+GL_AMBIENT_AND_DIFFUSE = 0x1602
+GL_COLOR_INDEXES = 0x1603
+GL_LIGHT_MODEL_LOCAL_VIEWER = 0x0B51
+GL_LIGHT_MODEL_TWO_SIDE = 0x0B52
+GL_LIGHT_MODEL_AMBIENT = 0x0B53
+GL_LIGHT_MODEL_COLOR_CONTROL = 0x81F8
+GL_SINGLE_COLOR = 0x81F9
+GL_SEPARATE_SPECULAR_COLOR = 0x81FA
+GL_COLOR_MATERIAL_FACE = 0x0B55
+GL_COLOR_MATERIAL_PARAMETER = 0x0B56
+GL_MAX_LIGHTS = 0x0D31
+GL_CURRENT_NORMAL = 0x0B02
+GL_NORMAL_ARRAY_TYPE = 0x807E
+GL_NORMAL_ARRAY_STRIDE = 0x807F
+
+# -- raster's own extension (not in PyOpenGL, not on Mesa) -----------------------------------
+# glShadeModel(GL_PHONG_RASTER): light every pixel with the interpolated
+# eye-space normal and position (Phong shading).  The value lies outside
+# every range the Khronos registry assigns, so it cannot collide with a GL
+# enumerant; the name ends in _RASTER so a reader sees it is not GL's.  It
+# is left out of ``__all__``: ``from raster.gl import *`` gives PyOpenGL's
+# names only, and ``raster.gl.GL_PHONG_RASTER`` is spelled out where used.
+GL_PHONG_RASTER = 0x7A5A0001
+
+__all__ = [name for name in dir() if name.startswith("GL_") and not name.endswith("_RASTER")]

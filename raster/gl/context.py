@@ -14,6 +14,17 @@ pushes, translates and draws many objects is still one batch): a batch whose
 segments share one modelview is drawn with it, otherwise each segment is
 taken to eye space here, in ``float64`` as the pipeline would, and the batch
 is drawn with an identity modelview.
+
+With GL_LIGHTING on, the lighting state (enabled lights, light model,
+materials, colour material, normal mode, Phong) is part of what a batch
+shares, and a segment carries its normals.  When the modelviews differ the
+normals go to eye space here too, each segment through its own inverse
+transpose with GL_NORMALIZE or GL_RESCALE_NORMAL applied with its own factor
+(``raster.lighting.normal_transform``, the pipeline's), and the batch is
+drawn with an identity modelview and the normals as given: the same
+arithmetic the pipeline does per vertex, moved ahead.  Lights are already
+in eye space (GL transforms them when they are set), so merging modelviews
+does not touch them.
 """
 
 from __future__ import annotations
@@ -22,10 +33,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import lighting as lowering
 from .. import pipeline
 from ..framebuffer import Framebuffer
 from ..state import DrawState
 from . import constants as c
+from . import lightstate
 from .errors import NoContext
 
 __all__ = ["Context", "current_context"]
@@ -41,7 +54,8 @@ DEPTH_FUNCS = {
 }
 CULL_FACES = {c.GL_BACK: "back", c.GL_FRONT: "front", c.GL_FRONT_AND_BACK: "front_and_back"}
 FRONT_FACES = {c.GL_CCW: "ccw", c.GL_CW: "cw"}
-SHADE_MODELS = {c.GL_SMOOTH: "smooth", c.GL_FLAT: "flat"}
+# GL_PHONG_RASTER (raster's extension) interpolates like GL_SMOOTH and lights per pixel.
+SHADE_MODELS = {c.GL_SMOOTH: "smooth", c.GL_FLAT: "flat", c.GL_PHONG_RASTER: "smooth"}
 
 # Every capability glEnable knows, with GL's initial value.
 CAPABILITIES = {
@@ -67,11 +81,10 @@ CAPABILITIES[c.GL_MULTISAMPLE] = True
 # a draw with one of them enabled raises NotImplementedError rather than
 # render something Mesa would not.  (The stencil test is absent because a
 # context without a stencil buffer passes it always, as GL says; dithering,
-# multisampling and the per-light, normal and texgen enables change nothing
-# while lighting and texturing are off.)
+# multisampling and the texgen enables change nothing while texturing is off.)
 UNIMPLEMENTED = {
     c.GL_ALPHA_TEST: "GL_ALPHA_TEST", c.GL_BLEND: "GL_BLEND",
-    c.GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", c.GL_FOG: "GL_FOG", c.GL_LIGHTING: "GL_LIGHTING",
+    c.GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", c.GL_FOG: "GL_FOG",
     c.GL_POLYGON_OFFSET_FILL: "GL_POLYGON_OFFSET_FILL", c.GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
     c.GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE", c.GL_TEXTURE_1D: "GL_TEXTURE_1D",
     c.GL_TEXTURE_2D: "GL_TEXTURE_2D",
@@ -92,7 +105,7 @@ def current_context() -> "Context":
 
 @dataclass
 class ClientArray:
-    """A client-side array as glVertexPointer/glColorPointer left it."""
+    """A client-side array as glVertexPointer/glColorPointer/glNormalPointer left it."""
 
     size: int
     gl_type: int
@@ -105,8 +118,10 @@ class _Segment:
     eye_from_object: np.ndarray  # (4, 4) float64
     positions: np.ndarray  # (N, 4) float64, object space
     colors: np.ndarray | None  # (N, 4) float32, not yet clamped (the context's own copy), or None
-    color: tuple  # the constant colour when ``colors`` is None (clamped)
+    color: tuple  # the constant colour when ``colors`` is None (clamped unless lit)
     triangles: np.ndarray  # (M, 3) int64 into this segment's vertices
+    normals: np.ndarray | None = None  # (N, 3) float64 object-space normals (lit draws), or None
+    normal: tuple = (0.0, 0.0, 1.0)  # the constant normal when ``normals`` is None
 
 
 class Context:
@@ -146,6 +161,7 @@ class Context:
         self.front_face = c.GL_CCW
         self.shade_model = c.GL_SMOOTH
         self.color = (1.0, 1.0, 1.0, 1.0)  # current colour, unclamped as GL keeps it
+        self.normal = (0.0, 0.0, 1.0)  # current normal, as given
         self.pack_alignment = 4
         self.unpack_alignment = 4
         self.hints: dict[int, int] = {}
@@ -155,11 +171,26 @@ class Context:
 
         self.arrays: dict[int, ClientArray] = {}
 
+        # -- lighting (raster.gl.lightstate): lights in eye space, GL's defaults
+        self.lights = [lightstate.default_light(i) for i in range(lightstate.MAX_LIGHTS)]
+        self.light_model_ambient = lightstate.f32((0.2, 0.2, 0.2, 1.0))
+        self.local_viewer = False
+        self.two_side = False
+        self.color_control = c.GL_SINGLE_COLOR
+        self.materials = {c.GL_FRONT: lightstate.default_material(), c.GL_BACK: lightstate.default_material()}
+        self.color_indexes = {c.GL_FRONT: (0.0, 1.0, 1.0), c.GL_BACK: (0.0, 1.0, 1.0)}
+        self.color_material_face = c.GL_FRONT_AND_BACK
+        self.color_material_mode = c.GL_AMBIENT_AND_DIFFUSE
+        self._lighting_key = None  # lightstate.lighting_key, cached until lighting_changed()
+
         # -- glBegin/glEnd
         self.in_begin = False
         self.begin_mode = None
         self.begin_positions: list = []
         self.begin_colors: list = []
+        self.begin_normal = self.normal  # the current normal at glBegin
+        self.begin_normal_changes: list = []  # (vertex index, normal) of glNormal calls inside
+        self.begin_material_changes: list = []  # (vertex index, face, field, value) of glMaterial calls inside
 
         # -- the pending batch
         self._batch_key = None
@@ -227,14 +258,27 @@ class Context:
 
     # -- drawing -----------------------------------------------------------------------
 
-    def _draw_key(self):
+    def lighting_changed(self) -> None:
+        """Forget the cached lighting key: some lighting state changed."""
+        self._lighting_key = None
+
+    @property
+    def lit(self) -> bool:
+        return self.enabled[c.GL_LIGHTING]
+
+    def _draw_key(self, lit: bool):
         """Everything but the modelview that a batch must share, hashable."""
         cull = CULL_FACES[self.cull_face_mode] if self.enabled[c.GL_CULL_FACE] else None
         scissor = self.scissor_box if self.enabled[c.GL_SCISSOR_TEST] else None
+        lighting = None
+        if lit:
+            if self._lighting_key is None:
+                self._lighting_key = lightstate.lighting_key(self)
+            lighting = self._lighting_key
         return (
             self.projection.tobytes(), self.viewport, self.depth_range,
             self.enabled[c.GL_DEPTH_TEST], self.depth_func, self.depth_write, cull,
-            self.front_face, self.shade_model, scissor,
+            self.front_face, self.shade_model, scissor, lighting,
         )
 
     def _check_implemented(self) -> None:
@@ -245,12 +289,17 @@ class Context:
                 "(see docs/gl.md for the supported subset)"
             )
 
-    def submit(self, positions: np.ndarray, triangles: np.ndarray, colors) -> None:
+    def submit(self, positions: np.ndarray, triangles: np.ndarray, colors, normals=None, *,
+               unlit: bool = False) -> None:
         """Queue one draw.
 
         ``positions`` (N, 4) float64 in object space, ``triangles`` (M, 3)
         int64 into them, ``colors`` (N, 4) float RGBA per vertex or one RGBA
-        tuple for all (unclamped, as GL's current colour is kept).
+        tuple for all (unclamped, as GL's current colour is kept);
+        ``normals`` (N, 3) float64 object-space normals, one tuple for all,
+        or None for the current normal (read only with GL_LIGHTING on).
+        ``unlit`` draws without lighting whatever GL_LIGHTING says (colours
+        lit already, see raster.gl.geometry's per-vertex materials).
         """
         self._check_implemented()
         # Primitives with a non-finite vertex are dropped, as Mesa drops them.
@@ -266,18 +315,33 @@ class Context:
         mv = self.modelview
         if not (np.isfinite(mv).all() and np.isfinite(self.projection).all()):
             return  # every vertex would be non-finite in clip space: dropped
-        key = self._draw_key()
+        lit = self.enabled[c.GL_LIGHTING] and not unlit
+        key = self._draw_key(lit)
         if key != self._batch_key:
             self.flush()
             self._batch_key = key
-            self._batch_state = self._draw_state()
-        if isinstance(colors, tuple):
-            seg = _Segment(mv.copy(), positions, None, _clamp_color(colors), triangles)
-        else:  # clamped at flush, over the whole batch at once
-            seg = _Segment(mv.copy(), positions, colors, None, triangles)
+            self._batch_state = self._draw_state(lit)
+        if not lit:
+            if isinstance(colors, tuple):
+                seg = _Segment(mv.copy(), positions, None, _clamp_color(colors), triangles)
+            else:  # clamped at flush, over the whole batch at once
+                seg = _Segment(mv.copy(), positions, colors, None, triangles)
+        else:
+            if not self.enabled[c.GL_COLOR_MATERIAL]:
+                colors = (1.0, 1.0, 1.0, 1.0)  # lighting ignores the colour without colour material
+            if isinstance(colors, tuple):
+                seg = _Segment(mv.copy(), positions, None, _nan_to_one(colors), triangles)
+            else:
+                seg = _Segment(mv.copy(), positions, colors, None, triangles)
+            if normals is None:
+                normals = self.normal
+            if isinstance(normals, tuple):
+                seg.normal = normals
+            else:
+                seg.normals = normals
         self._segments.append(seg)
 
-    def _draw_state(self) -> DrawState:
+    def _draw_state(self, lit: bool) -> DrawState:
         key = self._batch_key
         return DrawState(
             eye_from_object=np.eye(4),
@@ -291,6 +355,7 @@ class Context:
             front_face=FRONT_FACES[self.front_face],
             shade_model=SHADE_MODELS[self.shade_model],
             scissor=key[9],
+            lighting=lightstate.lighting_state(self) if lit else None,
         )
 
     def flush(self) -> None:
@@ -303,14 +368,27 @@ class Context:
         self._batch_key = None
         self._batch_state = None
 
+        lit = state.lighting
         first = segments[0].eye_from_object
-        if all(np.array_equal(s.eye_from_object, first) for s in segments[1:]):
+        one_modelview = all(np.array_equal(s.eye_from_object, first) for s in segments[1:])
+        if one_modelview:
             state.eye_from_object = first
             positions = [s.positions for s in segments]
         else:
             # Different modelviews in one batch: to eye space here, in float64.
             positions = [s.positions @ s.eye_from_object.T for s in segments]
         positions = positions[0] if len(positions) == 1 else np.concatenate(positions)
+
+        normals = None
+        if lit is not None:
+            if one_modelview:
+                if all(s.normals is None for s in segments) and len({s.normal for s in segments}) == 1:
+                    state.normal = segments[0].normal
+                else:
+                    normals = np.concatenate([_object_normals(s) for s in segments])
+            else:
+                normals = np.concatenate([_eye_normals(s, lit.normals) for s in segments])
+                lit.normals = "as_given"  # done here, per segment
 
         offsets = np.cumsum([0] + [len(s.positions) for s in segments[:-1]])
         if len(segments) == 1:
@@ -328,12 +406,51 @@ class Context:
                     parts.append(np.broadcast_to(np.asarray(s.color, np.float32), (len(s.positions), 4)))
                 else:
                     parts.append(s.colors)
-            colors = _clamp_colors(np.concatenate(parts) if len(parts) > 1 else parts[0])
+            colors = np.concatenate(parts) if len(parts) > 1 else parts[0]
+            # GL clamps colours for rasterization, but a colour that colour material
+            # takes into the lighting equation enters it unclamped.
+            colors = _clamp_colors(colors) if lit is None else _nan_to_one_array(colors)
 
         self.pipeline_draws += 1
         self.segments_drawn += len(segments)
-        pipeline.draw(self.framebuffer, state, np.ascontiguousarray(positions),
-                      np.ascontiguousarray(triangles, dtype=np.int64), colors)
+        positions = np.ascontiguousarray(positions)
+        triangles = np.ascontiguousarray(triangles, dtype=np.int64)
+        if lit is None:
+            pipeline.draw(self.framebuffer, state, positions, triangles, colors)
+        else:
+            pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals)
+
+
+def _object_normals(s: _Segment) -> np.ndarray:
+    if s.normals is not None:
+        return s.normals
+    return np.broadcast_to(np.asarray(s.normal, dtype=np.float64), (len(s.positions), 3))
+
+
+def _eye_normals(s: _Segment, mode: str) -> np.ndarray:
+    """A segment's normals in eye space as the pipeline's vertex stage makes them for its modelview:
+    the inverse transpose, then GL_NORMALIZE or GL_RESCALE_NORMAL (``mode``)."""
+    nm, _, rescale = lowering.normal_transform(np.ascontiguousarray(s.eye_from_object, dtype=np.float64), mode)
+    given = np.asarray(s.normal, dtype=np.float64)[None] if s.normals is None else s.normals
+    eye = given @ nm.T
+    if mode == "normalize":
+        length = np.sqrt(np.einsum("ij,ij->i", eye, eye))[:, None]
+        eye = np.divide(eye, length, out=eye.copy(), where=length > 0.0)
+    elif mode == "rescale":
+        eye = eye * rescale
+    if s.normals is None:
+        eye = np.broadcast_to(eye, (len(s.positions), 3))
+    return eye
+
+
+def _nan_to_one(rgba) -> tuple:
+    return tuple(1.0 if v != v else float(v) for v in rgba)
+
+
+def _nan_to_one_array(colors: np.ndarray) -> np.ndarray:
+    out = np.array(colors, dtype=np.float32)
+    out[np.isnan(out)] = 1.0
+    return out
 
 
 def _clamp_color(rgba) -> tuple:

@@ -1,10 +1,12 @@
-"""Geometry: glBegin/glEnd with glVertex and glColor, client arrays with
-glDrawArrays and glDrawElements, and glRect.
+"""Geometry: glBegin/glEnd with glVertex, glColor and glNormal, client arrays
+with glDrawArrays and glDrawElements, and glRect.
 
 Immediate-mode calls append to two Python lists (positions, colours) of the
 context; ``glEnd`` turns them into arrays, ``raster.gl.assembly`` turns the
 primitive into triangles, and the context queues the result for the next
-pipeline trip.  Client arrays are read when the draw call is made, as GL
+pipeline trip.  glNormal (and glMaterial, raster.gl.lighting) inside
+glBegin/glEnd record the vertex index they take effect at, so glVertex
+stays as cheap as it is without lighting; ``glEnd`` expands them.  Client arrays are read when the draw call is made, as GL
 reads them: a numpy array of the declared type is used in place (changing it
 before the next draw changes what is drawn), anything else is converted once,
 as PyOpenGL converts it, when the pointer is set.
@@ -15,11 +17,16 @@ are valid GL but outside raster's subset and raise ``NotImplementedError``.
 
 from __future__ import annotations
 
+from dataclasses import astuple
+
 import numpy as np
 
+from .. import pipeline
+from ..state import DrawState
 from . import assembly
 from . import constants as c
 from . import context as _context
+from . import lightstate
 from .context import ClientArray
 from .entry import Invalid, enum, gl_function, lookup, non_negative, raise_pending
 from .errors import NoContext
@@ -30,8 +37,12 @@ __all__ = [
     "glVertex2fv", "glVertex2dv", "glVertex3fv", "glVertex3dv", "glVertex4fv", "glVertex4dv",
     "glColor", "glColor3f", "glColor3d", "glColor4f", "glColor4d", "glColor3ub", "glColor4ub",
     "glColor3fv", "glColor3dv", "glColor4fv", "glColor4dv", "glColor3ubv", "glColor4ubv",
+    "glNormal", "glNormal3f", "glNormal3d", "glNormal3b", "glNormal3s", "glNormal3i",
+    "glNormal3fv", "glNormal3dv", "glNormal3bv", "glNormal3sv", "glNormal3iv",
     "glVertexPointer", "glColorPointer", "glVertexPointerf", "glVertexPointerd",
     "glColorPointerf", "glColorPointerd", "glColorPointerub",
+    "glNormalPointer", "glNormalPointerb", "glNormalPointers", "glNormalPointeri",
+    "glNormalPointerf", "glNormalPointerd",
     "glDrawArrays", "glDrawElements", "glDrawElementsub", "glDrawElementsus", "glDrawElementsui",
     "glRectf", "glRectd", "glRecti",
 ]
@@ -66,6 +77,9 @@ def glBegin(ctx, mode):
     ctx.in_begin = True
     ctx.begin_positions = []
     ctx.begin_colors = []
+    ctx.begin_normal = ctx.normal
+    ctx.begin_normal_changes = []
+    ctx.begin_material_changes = []
 
 
 @gl_function(in_begin=True)
@@ -76,13 +90,142 @@ def glEnd(ctx):
     ctx.in_begin = False
     pos, col = ctx.begin_positions, ctx.begin_colors
     ctx.begin_positions, ctx.begin_colors = [], []
+    normal_changes, ctx.begin_normal_changes = ctx.begin_normal_changes, []
+    material_changes, ctx.begin_material_changes = ctx.begin_material_changes, []
     tris = assembly.triangles(ctx.begin_mode, len(pos), _quad_diagonal(ctx, indexed=False))
-    if len(tris) == 0:
+    if len(tris) == 0 or not ctx.lit:
+        _apply_material_changes(ctx, material_changes)  # materials change nothing unlit
+        if len(tris):
+            ctx.submit(np.array(pos, dtype=np.float64), tris, _begin_colors(col))
         return
     positions = np.array(pos, dtype=np.float64)
+    normals = _begin_normals(ctx.begin_normal, normal_changes, len(pos))
+    if material_changes:
+        _draw_with_material_changes(ctx, positions, tris, _begin_colors(col), normals, material_changes)
+    else:
+        ctx.submit(positions, tris, _begin_colors(col), normals)
+
+
+def _begin_colors(col: list):
     # One colour for the whole primitive (the usual case) needs no colour array.
-    colors = col[0] if col.count(col[0]) == len(col) else np.array(col, dtype=np.float32)
-    ctx.submit(positions, tris, colors)
+    return col[0] if col.count(col[0]) == len(col) else np.array(col, dtype=np.float32)
+
+
+def _begin_normals(first: tuple, changes: list, n: int):
+    """The normal of each of ``n`` vertices: ``first``, then each glNormal from its vertex on."""
+    if not changes or all(nv == first for _, nv in changes):
+        return first
+    if all(i == 0 for i, _ in changes):
+        return changes[-1][1]
+    out = np.empty((n, 3), dtype=np.float64)
+    start, current = 0, first
+    for i, nv in changes:
+        if i > start:
+            out[start:i] = current
+            start = i
+        current = nv
+    out[start:] = current
+    return out
+
+
+def _apply_material_changes(ctx, changes: list) -> None:
+    if not changes:
+        return
+    skip = lightstate.tracked(ctx)
+    for _, face, field, value in changes:
+        if field == "color_indexes":
+            for f in lightstate.faces_of(face):
+                ctx.color_indexes[f] = value
+        else:
+            lightstate.set_material(ctx.materials, face, field, value, skip)
+    ctx.lighting_changed()
+
+
+def _draw_with_material_changes(ctx, positions, tris, colors, normals, changes) -> None:
+    """A primitive with glMaterial between its vertices: each vertex is lit with the material
+    in force when it was given, as GL lights it.
+
+    Triangles whose three vertices share a material are drawn, in order, as
+    ordinary lit draws with that material.  A triangle whose vertices have
+    different materials is lit per vertex here (``pipeline.vertex_shading``,
+    the pipeline's own vertex lighting, once per material) and drawn with the
+    lit colours and lighting off, which is the same arithmetic for one-sided
+    lighting with a single colour and Gouraud or flat shading; with two-sided
+    lighting, separate specular or Phong it is refused (NotImplementedError).
+    """
+    n = len(positions)
+    skip = lightstate.tracked(ctx)
+    mats = dict(ctx.materials)
+    states = [(mats[c.GL_FRONT], mats[c.GL_BACK])]
+    at = []
+    for i, face, field, value in changes:
+        if field == "color_indexes":
+            continue
+        lightstate.set_material(mats, face, field, value, skip)
+        states.append((mats[c.GL_FRONT], mats[c.GL_BACK]))
+        at.append(i)
+    # Vertex v has the materials after every change made at or before it; equal states share an id.
+    ids, distinct = {}, []
+    for s in states:
+        key = (astuple(s[0]), astuple(s[1]))
+        if key not in ids:
+            ids[key] = len(distinct)
+            distinct.append(s)
+    state_id = np.array([ids[(astuple(s[0]), astuple(s[1]))] for s in states], dtype=np.int64)
+    vertex_state = state_id[np.searchsorted(np.asarray(at, dtype=np.int64), np.arange(n), side="right")]
+    tri_state = vertex_state[tris]
+    pure = (tri_state[:, 0] == tri_state[:, 1]) & (tri_state[:, 1] == tri_state[:, 2])
+    kind = np.where(pure, tri_state[:, 0], -1)
+    lit_colors = None
+    if not pure.all():
+        lit = lightstate.lighting_state(ctx)
+        if lit.two_side or lit.separate_specular or lit.per_pixel:
+            _apply_material_changes(ctx, changes)
+            raise NotImplementedError(
+                "raster.gl cannot light a triangle whose vertices have different materials (glMaterial "
+                "between its vertices) with two-sided lighting, separate specular colour or "
+                "GL_PHONG_RASTER; put the glMaterial calls between whole triangles (see docs/gl.md)")
+        lit_colors = _lit_per_vertex(ctx, positions, colors, normals, vertex_state, distinct)
+    # Runs of consecutive triangles of one kind, drawn in submission order.
+    cuts = np.flatnonzero(np.diff(kind)) + 1
+    for run in np.split(np.arange(len(tris)), cuts):
+        k = int(kind[run[0]])
+        sub = tris[run]
+        used = np.unique(sub)
+        local = np.searchsorted(used, sub)
+        pos = positions[used]
+        if k < 0:
+            ctx.submit(pos, local, lit_colors[used], unlit=True)
+            continue
+        ctx.materials = {c.GL_FRONT: distinct[k][0], c.GL_BACK: distinct[k][1]}
+        ctx.lighting_changed()
+        col = colors if isinstance(colors, tuple) else colors[used]
+        nrm = normals if isinstance(normals, tuple) else normals[used]
+        ctx.submit(pos, local, col, nrm)
+    ctx.materials = {c.GL_FRONT: states[-1][0], c.GL_BACK: states[-1][1]}
+    for _, face, field, value in changes:
+        if field == "color_indexes":
+            for f in lightstate.faces_of(face):
+                ctx.color_indexes[f] = value
+    ctx.lighting_changed()
+
+
+def _lit_per_vertex(ctx, positions, colors, normals, vertex_state, distinct) -> np.ndarray:
+    """(N, 4) float32 lit colours, each vertex lit with its own materials by the pipeline's vertex stage."""
+    n = len(positions)
+    # As raster.pipeline.draw hands colours to the vertex stage: clamped to [0, 1], float32.
+    cols = np.broadcast_to(np.asarray(colors, dtype=np.float32), (n, 4)) if isinstance(colors, tuple) else colors
+    cols = np.clip(cols, 0.0, 1.0).astype(np.float32)
+    nrm = np.broadcast_to(np.asarray(normals, dtype=np.float64), (n, 3)) if isinstance(normals, tuple) else normals
+    out = np.empty((n, 4), dtype=np.float32)
+    for k in np.unique(vertex_state):
+        verts = np.flatnonzero(vertex_state == k)
+        front, back = distinct[k]
+        state = DrawState(eye_from_object=ctx.modelview.copy(), lighting=lightstate.lighting_state(ctx, front, back))
+        shading = pipeline.vertex_shading(state, np.ascontiguousarray(positions[verts]),
+                                          np.ascontiguousarray(cols[verts]), np.ascontiguousarray(nrm[verts]))
+        out[verts] = shading.attrs[:, :4]
+    return out
 
 
 # -- glVertex: the hot path, so no decorator and one call deep -----------------------
@@ -219,6 +362,74 @@ def glColor(*args):
         raise TypeError(f"glColor takes 3 or 4 components, got {len(args)}")
 
 
+# -- glNormal ---------------------------------------------------------------------------------
+# Integer normals are mapped as GL 2.1 maps them for glNormal: (2c + 1) / (2^b - 1),
+# so 0 is not quite 0 (Mesa does the same; its normal *arrays* take c / (2^(b-1) - 1)).
+
+
+def glNormal3f(nx, ny, nz):
+    ctx = _context._current or _no_context()
+    n = (float(nx), float(ny), float(nz))
+    ctx.normal = n
+    if ctx.in_begin:
+        ctx.begin_normal_changes.append((len(ctx.begin_positions), n))
+    elif ctx.error:
+        raise_pending(ctx, glNormal3f, (nx, ny, nz))
+
+
+def _normal(n, operation, args):
+    ctx = _context._current or _no_context()
+    ctx.normal = n
+    if ctx.in_begin:
+        ctx.begin_normal_changes.append((len(ctx.begin_positions), n))
+    elif ctx.error:
+        raise_pending(ctx, operation, args)
+
+
+def _wrap(v, bits: int) -> int:
+    """An integer as the C call's signed ``bits``-bit argument holds it (wrapping)."""
+    half = 1 << (bits - 1)
+    return ((int(v) + half) & ((1 << bits) - 1)) - half
+
+
+def _int_normal(values, bits: int) -> tuple:
+    scale = float((1 << bits) - 1)
+    return tuple((2.0 * _wrap(v, bits) + 1.0) / scale for v in values)
+
+
+def glNormal3fv(v):
+    x, y, z = v
+    _normal((float(x), float(y), float(z)), glNormal3fv, (v,))
+
+
+def glNormal3b(nx, ny, nz):
+    _normal(_int_normal((nx, ny, nz), 8), glNormal3b, (nx, ny, nz))
+
+
+def glNormal3s(nx, ny, nz):
+    _normal(_int_normal((nx, ny, nz), 16), glNormal3s, (nx, ny, nz))
+
+
+def glNormal3i(nx, ny, nz):
+    _normal(_int_normal((nx, ny, nz), 32), glNormal3i, (nx, ny, nz))
+
+
+def glNormal3bv(v):
+    _normal(_int_normal(tuple(v), 8), glNormal3bv, (v,))
+
+
+def glNormal3sv(v):
+    _normal(_int_normal(tuple(v), 16), glNormal3sv, (v,))
+
+
+def glNormal3iv(v):
+    _normal(_int_normal(tuple(v), 32), glNormal3iv, (v,))
+
+
+glNormal3d, glNormal3dv = glNormal3f, glNormal3fv
+glNormal = glNormal3d  # PyOpenGL's alias
+
+
 # -- client arrays -------------------------------------------------------------------------
 
 _VERTEX_TYPES = {c.GL_SHORT: np.int16, c.GL_INT: np.int32, c.GL_FLOAT: np.float32, c.GL_DOUBLE: np.float64}
@@ -272,6 +483,36 @@ glColorPointerf = _typed_pointer("glColorPointerf", glColorPointer, c.GL_FLOAT, 
 glColorPointerd = _typed_pointer("glColorPointerd", glColorPointer, c.GL_DOUBLE, np.float64)
 glColorPointerub = _typed_pointer("glColorPointerub", glColorPointer, c.GL_UNSIGNED_BYTE, np.uint8)
 
+# Normal types and the divisor of GL's (and Mesa's) mapping of array integers to [-1, 1]:
+# max(c / (2^(b-1) - 1), -1).
+_NORMAL_TYPES = {c.GL_BYTE: (np.int8, 127.0), c.GL_SHORT: (np.int16, 32767.0),
+                 c.GL_INT: (np.int32, 2147483647.0), c.GL_FLOAT: (np.float32, None),
+                 c.GL_DOUBLE: (np.float64, None)}
+
+
+@gl_function()
+def glNormalPointer(ctx, type, stride, pointer):
+    gl_type, stride = enum(type), enum(stride)
+    dtype = _NORMAL_TYPES[lookup(_NORMAL_TYPES, gl_type)][0]
+    non_negative(stride)
+    ctx.arrays[c.GL_NORMAL_ARRAY] = ClientArray(3, gl_type, stride, _pointer_data(pointer, dtype))
+
+
+def _typed_normal_pointer(name, gl_type, dtype):
+    def pointer_call(array):
+        return glNormalPointer(gl_type, 0, np.asarray(array, dtype=dtype))
+
+    pointer_call.__name__ = pointer_call.__qualname__ = name
+    pointer_call.__doc__ = f"{name}(array): glNormalPointer of the array's values, tightly packed, as PyOpenGL's."
+    return pointer_call
+
+
+glNormalPointerb = _typed_normal_pointer("glNormalPointerb", c.GL_BYTE, np.int8)
+glNormalPointers = _typed_normal_pointer("glNormalPointers", c.GL_SHORT, np.int16)
+glNormalPointeri = _typed_normal_pointer("glNormalPointeri", c.GL_INT, np.int32)
+glNormalPointerf = _typed_normal_pointer("glNormalPointerf", c.GL_FLOAT, np.float32)
+glNormalPointerd = _typed_normal_pointer("glNormalPointerd", c.GL_DOUBLE, np.float64)
+
 
 def _rows(spec: ClientArray, count: int) -> np.ndarray:
     """Rows 0..count-1 of a client array as a (count, size) view of the caller's memory."""
@@ -309,7 +550,14 @@ def _arrays_draw(ctx, mode, count, triangles):
             colors = np.empty((count, 4), dtype=np.float32)
             colors[:, 3] = 1.0
             np.multiply(crows, np.float32(1.0 / scale), out=colors[:, : cspec.size], casting="unsafe")
-    ctx.submit(positions, triangles, colors)
+    normals = None
+    nspec = ctx.arrays.get(c.GL_NORMAL_ARRAY)
+    if ctx.lit and ctx.client_enabled[c.GL_NORMAL_ARRAY] and nspec is not None:
+        normals = _rows(nspec, count).astype(np.float64)
+        scale = _NORMAL_TYPES[nspec.gl_type][1]
+        if scale is not None:
+            normals = np.maximum(normals / scale, -1.0)
+    ctx.submit(positions, triangles, colors, normals)
 
 
 @gl_function()
@@ -373,7 +621,7 @@ def _rect(ctx, x1, y1, x2, y2):
     positions = np.zeros((4, 4))
     positions[:, :2] = v[_RECT]
     positions[:, 3] = 1.0
-    ctx.submit(positions, assembly.triangles(c.GL_POLYGON, 4), ctx.color)
+    ctx.submit(positions, assembly.triangles(c.GL_POLYGON, 4), ctx.color, ctx.normal)
 
 
 @gl_function()

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import constants as c
+from . import lightstate
 from .context import (
     CAPABILITIES,
     CLIENT_ARRAYS,
@@ -68,8 +69,15 @@ def _set_capability(ctx, cap, value):
     cap = _capability(ctx, cap)
     if cap in CLIENT_ARRAYS:  # the compatibility profile takes these in glEnable too
         ctx.client_enabled[cap] = value
+        return
+    if cap == c.GL_COLOR_MATERIAL:
+        # Tracked colours keep the current colour when tracking stops, and take it when it starts.
+        lightstate.sync_color_material(ctx)
+        ctx.enabled[cap] = value
+        lightstate.sync_color_material(ctx)
     else:
         ctx.enabled[cap] = value
+    ctx.lighting_changed()
 
 @gl_function()
 def glEnable(ctx, cap):
@@ -115,7 +123,9 @@ def glFrontFace(ctx, mode):
 
 @gl_function()
 def glShadeModel(ctx, mode):
+    """GL_FLAT, GL_SMOOTH, or raster's extension GL_PHONG_RASTER (per-pixel lighting, docs/gl.md)."""
     ctx.shade_model = lookup(SHADE_MODELS, mode)
+    ctx.lighting_changed()
 
 @gl_function()
 def glScissor(ctx, x, y, width, height):
@@ -210,6 +220,16 @@ _QUERIES = {
     c.GL_COLOR_ARRAY_SIZE: lambda ctx: (_INT, _array_field(ctx, c.GL_COLOR_ARRAY, "size", 4)),
     c.GL_COLOR_ARRAY_TYPE: lambda ctx: (_INT, _array_field(ctx, c.GL_COLOR_ARRAY, "gl_type", c.GL_FLOAT)),
     c.GL_COLOR_ARRAY_STRIDE: lambda ctx: (_INT, _array_field(ctx, c.GL_COLOR_ARRAY, "stride", 0)),
+    c.GL_NORMAL_ARRAY_TYPE: lambda ctx: (_INT, _array_field(ctx, c.GL_NORMAL_ARRAY, "gl_type", c.GL_FLOAT)),
+    c.GL_NORMAL_ARRAY_STRIDE: lambda ctx: (_INT, _array_field(ctx, c.GL_NORMAL_ARRAY, "stride", 0)),
+    c.GL_CURRENT_NORMAL: lambda ctx: (_NORM, ctx.normal),
+    c.GL_MAX_LIGHTS: lambda ctx: (_INT, lightstate.MAX_LIGHTS),
+    c.GL_LIGHT_MODEL_AMBIENT: lambda ctx: (_NORM, ctx.light_model_ambient),
+    c.GL_LIGHT_MODEL_LOCAL_VIEWER: lambda ctx: (_BOOL, ctx.local_viewer),
+    c.GL_LIGHT_MODEL_TWO_SIDE: lambda ctx: (_BOOL, ctx.two_side),
+    c.GL_LIGHT_MODEL_COLOR_CONTROL: lambda ctx: (_INT, ctx.color_control),
+    c.GL_COLOR_MATERIAL_FACE: lambda ctx: (_INT, ctx.color_material_face),
+    c.GL_COLOR_MATERIAL_PARAMETER: lambda ctx: (_INT, ctx.color_material_mode),
 }
 for _cap in CAPABILITIES:
     _QUERIES[_cap] = (lambda cap: lambda ctx: (_BOOL, ctx.enabled[cap]))(_cap)
