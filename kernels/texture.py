@@ -94,8 +94,9 @@ def is_mipmapped(min_filter: int) -> bool:
 def switch_over(min_filter: int, mag_filter: int) -> float:
     """c of GL 2.1 3.8.9: 0.5 for a LINEAR magnification with a NEAREST_MIPMAP_* minification, else 0.
 
-    GL 3.1 and later allow c = 0 always, and llvmpipe takes that; the kernel
-    reads c from ``params[P_SWITCH]``, so the choice is the packer's.
+    GL 3.1 and later allow c = 0 always, and Mesa (llvmpipe and softpipe) takes
+    that; the kernel reads c from ``params[P_SWITCH]``, so the choice is the
+    packer's (``raster.texture.Texture.packed``).
     """
     if mag_filter == LINEAR and min_filter in (NEAREST_MIPMAP_NEAREST, NEAREST_MIPMAP_LINEAR):
         return 0.5

@@ -625,14 +625,23 @@ class Texture:
             self._packed_texels = (texels, levels)
         return self._packed_texels
 
-    def packed(self, switch_over: float | None = None) -> Packed:
+    def packed(self, switch_over="mesa") -> Packed:
         """The arrays and codes ``kernels.texture`` samples; see its docstring for the layout.
 
-        ``switch_over``: lambda at or below which the texture is magnified;
-        None takes GL 2.1's rule (``kernels.texture.switch_over``), 0.0 is
-        what llvmpipe does.  An incomplete texture packs safely (q = base,
-        only existing levels) with ``complete`` False.
+        ``switch_over`` is c, the lambda at or below which the texture is
+        magnified: "mesa" is 0, what llvmpipe and softpipe both do (measured
+        in tests/test_texture_units.py, and what GL 3.1 and later allow);
+        "gl21" is GL 2.1's rule (``kernels.texture.switch_over``: 0.5 for a
+        LINEAR magnification with a NEAREST_MIPMAP_* minification); or a
+        number.  An incomplete texture packs safely (q = base, only existing
+        levels) with ``complete`` False.
         """
+        if isinstance(switch_over, str):
+            if switch_over not in ("mesa", "gl21"):
+                raise ValueError(f"switch_over must be 'mesa', 'gl21' or a number, got {switch_over!r}")
+            c = 0.0 if switch_over == "mesa" else K.switch_over(self._min, self._mag)
+        else:
+            c = _real(switch_over, "switch_over")
         texels, levels = self._texels()
         q = self._last_level()
         complete = q is not None
@@ -649,8 +658,7 @@ class Texture:
         params[K.P_LOD_BIAS] = self._lod_bias
         params[K.P_BASE_LEVEL] = base
         params[K.P_MAX_LEVEL] = q
-        params[K.P_SWITCH] = K.switch_over(self._min, self._mag) if switch_over is None else _real(
-            switch_over, "switch_over")
+        params[K.P_SWITCH] = c
         params[K.P_BASE_WIDTH] = 1 if size is None else size.shape[1]
         params[K.P_BASE_HEIGHT] = 1 if size is None else size.shape[0]
         return Packed(texels, levels, params, self._min, self._mag, self._wrap_s, self._wrap_t, complete)

@@ -470,13 +470,16 @@ def test_magnification_switch_over():
     a, b, c, d = (np.array(x) for x in (A, B, C, D))
     mean = (a + b + c + d) / 4
     tex.mag_filter, tex.min_filter = "linear", "nearest_mipmap_nearest"
-    assert tex.packed().params[K.P_SWITCH] == 0.5
-    got = sample(tex, [0.5] * 3, [0.5] * 3, [0.0, 0.4, 0.6])
+    assert tex.packed(switch_over="gl21").params[K.P_SWITCH] == 0.5
+    assert tex.packed().params[K.P_SWITCH] == 0.0  # Mesa's c (see test_sampler_matches_mesa)
+    assert tex.packed(switch_over=0.25).params[K.P_SWITCH] == 0.25
+    got = sample(tex, [0.5] * 3, [0.5] * 3, [0.0, 0.4, 0.6], switch_over="gl21")
     np.testing.assert_allclose(got[0], mean, atol=1e-6)  # magnified: bilinear on the base
     np.testing.assert_allclose(got[1], mean, atol=1e-6)  # still magnified below c = 1/2
     np.testing.assert_allclose(got[2], [0, 1, 0, 1], atol=0)  # minified: nearest level ceil(1.1) - 1 = 1
-    got = sample(tex, [0.5], [0.5], [0.4], switch_over=0.0)  # llvmpipe's c = 0: minified, nearest base
-    np.testing.assert_array_equal(got[0], np.array(D, f32))
+    got = sample(tex, [0.5] * 2, [0.5] * 2, [0.0, 0.4])  # c = 0: 0.4 is minified, nearest on the base
+    np.testing.assert_allclose(got[0], mean, atol=1e-6)
+    np.testing.assert_array_equal(got[1], np.array(D, f32))
     tex.mag_filter, tex.min_filter = "nearest", "linear"
     got = sample(tex, [0.5] * 2, [0.5] * 2, [0.0, 0.01])
     np.testing.assert_array_equal(got[0], np.array(D, f32))  # lambda = 0 magnifies
@@ -665,6 +668,120 @@ def test_glu_build_mipmaps_matches_mesa(tmp_path):
 
 
 # ---------------------------------------------------------------------------
+# The samplers against Mesa: four screen-aligned quads, each at its own scale
+
+
+MESA_SIZE = 256
+MESA_TEX = 64
+# (x0, y0, texels per pixel along s, along t) of four 128x128 quads: lambda about -1,
+# 0.3 (between Mesa's c = 0 and GL 2.1's c = 1/2), 1.4 and 2.6.
+MESA_QUADS = [(0, 0, 0.5, 0.5), (128, 0, 1.23, 1.1), (0, 128, 2.6, 1.3), (128, 128, 3.3, 6.1)]
+MESA_BORDER = (0.2, 0.4, 0.6, 0.8)
+_GL_ENUMS = {"nearest": 0x2600, "linear": 0x2601, "nearest_mipmap_nearest": 0x2700,
+             "linear_mipmap_nearest": 0x2701, "nearest_mipmap_linear": 0x2702, "linear_mipmap_linear": 0x2703,
+             "repeat": 0x2901, "clamp": 0x2900, "clamp_to_edge": 0x812F, "mirrored_repeat": 0x8370}
+
+
+def _mesa_image() -> np.ndarray:
+    """Random RGBA8 texels, rows in GL's order (as uploaded)."""
+    return np.random.default_rng(7).integers(0, 256, (MESA_TEX, MESA_TEX, 4), dtype=np.uint8)
+
+
+def _quad_st(x, y, quad):
+    x0, y0, ks, kt = quad
+    return (x - x0) * ks / MESA_TEX + 0.1, (y - y0) * kt / MESA_TEX + 0.2
+
+
+def textured_quads_scene(GL, GLU, w, h, min_filter, mag_filter, wrap):
+    """The four quads, textured with GL_REPLACE: the window shows the sampler's output."""
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadIdentity()
+    GL.glOrtho(0, w, 0, h, -1, 1)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
+    GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
+    GLU.gluBuild2DMipmaps(GL.GL_TEXTURE_2D, GL.GL_RGBA, MESA_TEX, MESA_TEX, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+                          _mesa_image())
+    for pname, value in ((GL.GL_TEXTURE_MIN_FILTER, min_filter), (GL.GL_TEXTURE_MAG_FILTER, mag_filter),
+                         (GL.GL_TEXTURE_WRAP_S, wrap), (GL.GL_TEXTURE_WRAP_T, wrap)):
+        GL.glTexParameteri(GL.GL_TEXTURE_2D, pname, value)
+    GL.glTexParameterfv(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_BORDER_COLOR, MESA_BORDER)
+    GL.glTexEnvi(GL.GL_TEXTURE_ENV, GL.GL_TEXTURE_ENV_MODE, GL.GL_REPLACE)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glBegin(GL.GL_QUADS)
+    for q in MESA_QUADS:
+        x0, y0 = q[0], q[1]
+        for x, y in ((x0, y0), (x0 + 128, y0), (x0 + 128, y0 + 128), (x0, y0 + 128)):
+            GL.glTexCoord2f(*_quad_st(x, y, q))
+            GL.glVertex2f(x, y)
+    GL.glEnd()
+
+
+def _our_quads(min_filter, mag_filter, wrap, approx) -> np.ndarray:
+    """The same picture from kernels.texture: (H, W, 4) uint8, top-down.
+
+    One lambda per aligned 2x2 quad by llvmpipe's rule: its first pixel is the
+    upper-left one (GL row 2m + 1; the window height is even), the y
+    neighbour the one below it.
+    """
+    tex = Texture(_mesa_image()[::-1], mipmaps="glu", min_filter=min_filter, mag_filter=mag_filter,
+                  wrap_s=wrap, wrap_t=wrap, border_color=MESA_BORDER)
+    p = tex.packed()
+    img = np.zeros((MESA_SIZE, MESA_SIZE, 4), f32)
+    for q in MESA_QUADS:
+        x0, y0 = q[0], q[1]
+        ys, xs = np.mgrid[y0 : y0 + 128, x0 : x0 + 128]
+        s, t = (a.astype(f32) for a in _quad_st(xs + 0.5, ys + 0.5, q))  # pixel centres
+        sq, tq = s.reshape(64, 2, 64, 2), t.reshape(64, 2, 64, 2)
+        quads = np.stack([sq[:, 1, :, 0], tq[:, 1, :, 0], sq[:, 1, :, 1], tq[:, 1, :, 1],
+                          sq[:, 0, :, 0], tq[:, 0, :, 0]], -1).reshape(-1, 6)
+        lam = np.empty(len(quads), f32)
+        _lods(np.ascontiguousarray(quads), p.params, approx, lam)
+        lam = np.repeat(np.repeat(lam.reshape(64, 64), 2, 0), 2, 1)
+        out = np.empty((128 * 128, 4), f32)
+        _sample_many(p.texels, p.levels, p.params, s.ravel(), t.ravel(), lam.ravel(), p.min_filter,
+                     p.mag_filter, p.wrap_s, p.wrap_t, out)
+        img[y0 : y0 + 128, x0 : x0 + 128] = out.reshape(128, 128, 4)
+    return np.rint(np.clip(img, 0, 1) * 255).astype(np.uint8)[::-1]
+
+
+@pytest.mark.mesa
+@pytest.mark.parametrize("min_filter, mag_filter, wrap", [
+    ("linear_mipmap_linear", "linear", "repeat"),
+    ("nearest_mipmap_nearest", "nearest", "repeat"),
+    ("linear_mipmap_nearest", "linear", "mirrored_repeat"),
+    ("nearest_mipmap_linear", "linear", "clamp_to_edge"),
+    ("nearest_mipmap_nearest", "linear", "clamp"),
+    ("linear_mipmap_linear", "linear", "clamp"),
+    ("nearest", "linear", "repeat"),
+])
+def test_sampler_matches_mesa(min_filter, mag_filter, wrap):
+    """Within 1 LSB but for a handful of pixels; nearest filtering bit for bit.
+
+    Measured facts this rests on: llvmpipe and softpipe both magnify only at
+    lambda <= 0 (c = 0, not GL 2.1's 1/2: lambda = 0.3 under a LINEAR
+    magnification with NEAREST_MIPMAP_* is minified by both); llvmpipe
+    blends two levels by the fraction of 0.5 fast_log2(rho^2) (with the
+    exact log2, a quarter of the trilinear pixels are off by more than 1),
+    softpipe by the exact log2; llvmpipe's 8-bit filtering makes the 1 LSB.
+    """
+    from raster.gl import mesa
+
+    if not mesa.available("llvmpipe"):
+        pytest.skip(mesa.unavailable_reason("llvmpipe"))
+    args = (_GL_ENUMS[min_filter], _GL_ENUMS[mag_filter], _GL_ENUMS[wrap])
+    for driver, approx in (("llvmpipe", True), ("softpipe", False)):
+        theirs = mesa.render(textured_quads_scene, MESA_SIZE, MESA_SIZE, driver=driver, args=args).color
+        diff = np.abs(_our_quads(min_filter, mag_filter, wrap, approx).astype(int) - theirs).max(-1)
+        if "linear" not in min_filter + mag_filter:
+            assert diff.max() == 0, driver
+        assert diff.max() <= 2, driver
+        assert (diff > 1).mean() < 1e-3, driver
+
+
+# ---------------------------------------------------------------------------
 # Validation
 
 
@@ -721,6 +838,8 @@ def test_level_errors():
         tex.set_sub_image(0, 1, 0, np.zeros((1, 2), np.uint8))
     with pytest.raises(ValueError, match="switch_over"):
         tex.packed(switch_over=np.nan)
+    with pytest.raises(ValueError, match="switch_over"):
+        tex.packed(switch_over="spec")
     tex.set_level(0, np.zeros((0, 2), np.uint8))  # empty: removes the level, as GL does
     assert tex.defined_levels == []
 
