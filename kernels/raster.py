@@ -139,20 +139,23 @@ def _color_at(key, attr, v1, v2, flat):
 @njit(inline="always")
 def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
     """Per-pixel lighting at barycentrics (v1, v2): the vertex stage's ``shade``, per pixel."""
-    for c in range(6):
+    for c in range(7):
         point[c] = attr[0, c] + v1 * attr[1, c] + v2 * attr[2, c]
     nx = point[0]
     ny = point[1]
     nz = point[2]
-    # Phong shading renormalises the interpolated normal.
+    # Phong shading renormalises the interpolated direction; its length is the vertex
+    # normals' interpolated length, which is 1 under GL_NORMALIZE and what GL would
+    # light with otherwise, so per-pixel and per-vertex lighting agree on scaled normals.
     length = np.sqrt(nx * nx + ny * ny + nz * nz)
     if length > 0.0:
-        nx /= length
-        ny /= length
-        nz /= length
+        scale = point[6] / length
+        nx *= scale
+        ny *= scale
+        nz *= scale
     if key & K.PHONG_COLOR:
         for c in range(4):
-            color[c] = attr[0, 6 + c] + v1 * attr[1, 6 + c] + v2 * attr[2, 6 + c]
+            color[c] = attr[0, 7 + c] + v1 * attr[1, 7 + c] + v2 * attr[2, 7 + c]
     shade(nx, ny, nz, point[3], point[4], point[5], side, lights, material, model, cm[side], color, lit)
     if key & K.PHONG_SEPARATE:
         r = min(max(lit[0], 0.0), 1.0) + min(max(lit[4], 0.0), 1.0)
@@ -255,7 +258,7 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         w1 = np.empty(BLOCK_PIXELS, dtype=np.float32)
         w2 = np.empty(BLOCK_PIXELS, dtype=np.float32)
         attr_t = np.zeros((3, width), dtype=np.float32)
-        point = np.empty(6)
+        point = np.empty(7)
         vcolor = np.ones(4)
         lit = np.empty(7)
         pe = np.empty(PE_WIDTH)

@@ -132,6 +132,8 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
             i1, i2 = i2, i1
             x1, x2 = x2, x1
             y1, y2 = y2, y1
+            fx1, fx2 = fx2, fx1
+            fy1, fy2 = fy2, fy1
             area = -area
         valid[t] = 1
         front[t] = is_front
@@ -146,9 +148,16 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
         _edge(x2, y2, x0, y0, edge_ab, edge_c, t, 1)  # opposite vertex 1: lambda_1
         _edge(x0, y0, x1, y1, edge_ab, edge_c, t, 2)  # opposite vertex 2: lambda_2
         inv_area[t] = 1.0 / area
-        # The depth plane is set up from the snapped positions, in pixels, in float64.
-        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE,
-               x2 / ONE, y2 / ONE, ONE * ONE / area, zplane, t, 0)
+        # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
+        # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
+        # float64, so that extreme depth ranges keep what float32 storage allows.
+        # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
+        fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
+        if abs(fa) * (ONE * ONE) < 0.5 * area:
+            fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
+            fa = area / (ONE * ONE)
+        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], fx0, fy0, fx1, fy1, fx2, fy2,
+               1.0 / fa, zplane, t, 0)
         width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
         off = width if (two_side and not is_front) else 0
         p = provoking[t]

@@ -198,7 +198,11 @@ def light(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mo
 @njit(cache=True, parallel=True, error_model="numpy")
 def phong_attributes(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
                      with_color, out):
-    """Per-vertex inputs of per-pixel lighting: eye normal, eye position (and the colour)."""
+    """Per-vertex inputs of per-pixel lighting: eye normal, eye position, normal length (and the colour).
+
+    The length lets the pixel stage keep a non-unit normal's length where GL
+    would (normals "as given" or rescaled) while it renormalises the direction.
+    """
     for i in prange(pos_object.shape[0]):
         px, py, pz = _eye_position(pos_object, i, eye_from_object)
         nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
@@ -208,6 +212,7 @@ def phong_attributes(pos_object, normals, colors, eye_from_object, normal_matrix
         out[i, 3] = px
         out[i, 4] = py
         out[i, 5] = pz
+        out[i, 6] = np.sqrt(nx * nx + ny * ny + nz * nz)
         if with_color:
             for k in range(4):
-                out[i, 6 + k] = colors[i, k]
+                out[i, 7 + k] = colors[i, k]

@@ -157,7 +157,8 @@ def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
     """Colours lit per vertex (Gouraud, flat), or the inputs of per-pixel lighting (Phong)."""
     lit = state.lighting
     if lit is None:
-        return Shading(cols, 4, False, False, *_NO_LIGHTS)
+        # GL clamps colours to [0, 1] after lighting, here with none, before rasterization.
+        return Shading(np.clip(cols, 0.0, 1.0), 4, False, False, *_NO_LIGHTS)
     n = len(pos)
     nrm = _normals(normals, n, state)
     mv = np.ascontiguousarray(state.eye_from_object, dtype=np.float64)
@@ -166,7 +167,7 @@ def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
     model, cm = lowering.pack_model(lit), lowering.color_material_masks(lit)
     cols64 = cols.astype(np.float64)
     if lit.per_pixel:
-        width = 10 if lit.color_material is not None else 6
+        width = 11 if lit.color_material is not None else 7
         attrs = np.empty((n, width), dtype=np.float32)
         vertex.phong_attributes(pos, nrm, cols64, mv, nm, mode, rescale, lit.color_material is not None, attrs)
         return Shading(attrs, width, False, False, lights, material, model, cm)
@@ -206,14 +207,14 @@ def _triangles(triangles, n: int) -> np.ndarray:
 
 
 def _colors(colors, n: int, state: DrawState):
+    """Vertex colours as given (unclamped: colour material takes them so; see vertex_shading)."""
     if colors is None:
-        c = np.clip(np.asarray(state.color, dtype=np.float32), 0.0, 1.0)
+        c = np.asarray(state.color, dtype=np.float32)
         return np.ascontiguousarray(np.broadcast_to(c, (n, 4))), False
     c = np.asarray(colors, dtype=np.float32)
     if c.shape != (n, 4):
         raise ValueError(f"colors must have shape ({n}, 4), got {c.shape}")
-    # GL clamps colours to [0, 1] before rasterization.
-    return np.ascontiguousarray(np.clip(c, 0.0, 1.0)), True
+    return np.ascontiguousarray(c), True
 
 
 def _is_affine(state: DrawState, pos: np.ndarray) -> bool:
@@ -300,6 +301,8 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     if len(tris) == 0:
         return
     cols, per_vertex = _colors(colors, len(pos), state)
+    if state.viewport[2] == 0 or state.viewport[3] == 0:
+        return  # GL allows an empty viewport; it draws nothing
     rect = draw_rect(fb, state)
     if rect[0] >= rect[2] or rect[1] >= rect[3]:
         return

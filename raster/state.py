@@ -133,8 +133,8 @@ class DrawState:
         if self.shade_model not in SHADE_MODELS:
             raise ValueError(f"shade_model must be one of {SHADE_MODELS}, got {self.shade_model!r}")
         x, y, w, h = self.viewport
-        if w <= 0 or h <= 0:
-            raise ValueError(f"viewport width and height must be positive, got {self.viewport}")
+        if w < 0 or h < 0:
+            raise ValueError(f"viewport width and height must not be negative, got {self.viewport}")
         if self.scissor is not None and (self.scissor[2] < 0 or self.scissor[3] < 0):
             raise ValueError(f"scissor width and height must not be negative, got {self.scissor}")
         n, f = self.depth_range

@@ -325,26 +325,23 @@ def _build_cases() -> dict:
     return c
 
 
-def _build_xfail_cases() -> dict:
-    """Scenes raster gets wrong: name -> (scene, control, reason)."""
+def _build_out_of_range_cases() -> dict:
+    """Colours outside [0, 1] reach the material unclamped under colour material; GL clamps only the lit
+    result (these were raster bugs once): name -> (scene, control)."""
     c = {}
-    reason = ("raster clamps vertex colours and the current colour to [0, 1] before lighting (raster/pipeline.py "
-              "_colors, which draw calls before vertex_shading); GL clamps only the lit result, so with "
-              "GL_COLOR_MATERIAL a colour outside [0, 1] must reach the material unclamped, as Mesa does")
     wild = S.vertex_colors(SPHERE[0]) * 2.0 - 0.5  # in [-0.4, 1.4]
     wild[:, 3] = 1.0
     s = sphere_scene(color_material=("front", "ambient_and_diffuse"), mesh=S.mesh(*SPHERE, wild))
-    c["color_material_colors_out_of_range"] = (s, variant(s, mesh=S.mesh(*SPHERE, np.clip(wild, 0.0, 1.0))), reason)
+    c["color_material_colors_out_of_range"] = (s, variant(s, mesh=S.mesh(*SPHERE, np.clip(wild, 0.0, 1.0))))
     s = sphere_scene(color_material=("front", "emission"), mesh=S.mesh(*SPHERE, wild - 0.3))
-    c["color_material_emission_out_of_range"] = (s, variant(s, mesh=S.mesh(*SPHERE, np.clip(wild - 0.3, 0.0, 1.0))), reason)
+    c["color_material_emission_out_of_range"] = (s, variant(s, mesh=S.mesh(*SPHERE, np.clip(wild - 0.3, 0.0, 1.0))))
     s = cylinder_scene(color_material=("front_and_back", "diffuse"), mesh=S.mesh(*CYLINDER), color=(1.6, -0.4, 0.5, 1.0),
                        color_first=False)
-    c["color_material_current_color_out_of_range"] = (s, variant(s, color=(1.0, 0.0, 0.5, 1.0)), reason)
+    c["color_material_current_color_out_of_range"] = (s, variant(s, color=(1.0, 0.0, 0.5, 1.0)))
     return c
 
 
-CASES = _build_cases()
-XFAIL_CASES = _build_xfail_cases()
+CASES = {**_build_cases(), **_build_out_of_range_cases()}
 
 
 # ---------------------------------------------------------------------------
@@ -364,12 +361,9 @@ def vertex_colors(spec: dict) -> np.ndarray:
     state = S.draw_state(spec, SIZE, SIZE)
     positions, normals, colors, _ = spec["mesh"]
     pos = np.concatenate([positions, np.ones((len(positions), 1))], 1).astype(np.float64)
-    if colors is None:
-        cols = np.broadcast_to(np.clip(np.asarray(state.color, np.float32), 0, 1), (len(pos), 4))
-    else:
-        cols = np.clip(np.asarray(colors, np.float32), 0, 1)
+    cols, _ = pipeline._colors(colors, len(pos), state)  # as draw passes them: unclamped
     nrm = None if normals is None else np.asarray(normals, dtype=np.float64)
-    return pipeline.vertex_shading(state, pos, np.ascontiguousarray(cols), nrm).attrs
+    return pipeline.vertex_shading(state, pos, cols, nrm).attrs
 
 
 def gl_lighting(p_eye, n_eye, color, lights, material, model_ambient, local_viewer, cm_mode=None):
@@ -464,12 +458,10 @@ def brightest(image: np.ndarray, channel: int = 0):
 
 
 @pytest.mark.mesa
-@pytest.mark.parametrize("name", list(CASES) + [
-    pytest.param(name, marks=pytest.mark.xfail(strict=True, reason=reason))
-    for name, (_, _, reason) in XFAIL_CASES.items()])
+@pytest.mark.parametrize("name", list(CASES))
 def test_matches_mesa(name):
     imagecmp.mesa_or_skip()
-    spec, control = CASES[name] if name in CASES else XFAIL_CASES[name][:2]
+    spec, control = CASES[name]
     expected = mesa_image(spec)
     actual = S.raster_image(spec, SIZE, SIZE)
     imagecmp.compare(actual, expected, tol=LIT, name=f"lighting_{name}")
@@ -856,12 +848,9 @@ def test_phong_keeps_normalize_and_rescale():
         assert np.abs(g - p).mean() < 0.1
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "Phong renormalises the interpolated normal whatever the normal mode (kernels/raster.py, _phong_at: "
-    "'Phong shading renormalises the interpolated normal'), so "
-    "with normals='as_given' a scaled modelview no longer brightens or darkens as GL (and raster's own Gouraud) "
-    "does: the per-vertex and per-pixel paths drift apart"))
 def test_phong_keeps_as_given_normal_length():
+    # Phong renormalises the interpolated direction but keeps the vertex normals' interpolated length, so with
+    # normals="as_given" a scaled modelview brightens or darkens as GL's (and raster's own) Gouraud does.
     spec = variant(CASES["as_given_scale_half"][0], mesh=S.mesh(*S.sphere(160, 80)), clear=(0.0, 0.0, 0.0, 0.0))
     g = render_phong(spec, 160, per_pixel=False).astype(int)
     p = render_phong(spec, 160).astype(int)
