@@ -213,9 +213,10 @@ def _draw_with_material_changes(ctx, positions, tris, colors, normals, changes) 
 def _lit_per_vertex(ctx, positions, colors, normals, vertex_state, distinct) -> np.ndarray:
     """(N, 4) float32 lit colours, each vertex lit with its own materials by the pipeline's vertex stage."""
     n = len(positions)
-    # As raster.pipeline.draw hands colours to the vertex stage: clamped to [0, 1], float32.
+    # As a lit batch hands colours to the vertex stage: float32, unclamped (colour material takes
+    # them so), NaN as 1 (raster.gl.context).
     cols = np.broadcast_to(np.asarray(colors, dtype=np.float32), (n, 4)) if isinstance(colors, tuple) else colors
-    cols = np.clip(cols, 0.0, 1.0).astype(np.float32)
+    cols = np.where(np.isnan(cols), np.float32(1.0), cols).astype(np.float32)
     nrm = np.broadcast_to(np.asarray(normals, dtype=np.float64), (n, 3)) if isinstance(normals, tuple) else normals
     out = np.empty((n, 4), dtype=np.float32)
     for k in np.unique(vertex_state):
