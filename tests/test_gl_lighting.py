@@ -445,6 +445,31 @@ def test_immediate_normals_per_vertex_and_current(ctx, drawn):
     assert gl.glGetFloatv(gl.GL_CURRENT_NORMAL).tolist() == [0, 1, 0]
 
 
+def test_immediate_normals_given_twice_before_a_vertex(ctx, drawn):
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glNormal3f(1, 0, 0)
+    gl.glNormal3f(0, 1, 0)  # the last one before a vertex counts
+    gl.glVertex3f(0, 0, 0)
+    gl.glNormal3f(0, 0, 1)
+    gl.glVertex3f(1, 0, 0)
+    gl.glVertex3f(0, 1, 0)
+    gl.glEnd()
+    gl.glFlush()
+    np.testing.assert_array_equal(drawn[0]["normals"], [[0, 1, 0], [0, 0, 1], [0, 0, 1]])
+
+
+def test_a_singular_modelview_in_a_lit_batch_gives_zero_normals(ctx, drawn):
+    """As the pipeline does for a singular modelview (raster.lighting.normal_transform)."""
+    gl.glEnable(gl.GL_LIGHTING)
+    _triangle([(0, 0, 1)] * 3)
+    gl.glScalef(1, 0, 1)
+    _triangle([(0, 0, 1)] * 3)
+    gl.glFlush()
+    assert len(drawn) == 1
+    np.testing.assert_array_equal(drawn[0]["normals"], [[0, 0, 1]] * 3 + [[0, 0, 0]] * 3)
+
+
 def test_normal_arrays_of_every_type(ctx, drawn):
     gl.glEnable(gl.GL_LIGHTING)
     gl.glEnableClientState(gl.GL_VERTEX_ARRAY)

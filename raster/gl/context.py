@@ -387,7 +387,7 @@ class Context:
                 else:
                     normals = np.concatenate([_object_normals(s) for s in segments])
             else:
-                normals = np.concatenate([_eye_normals(s, lit.normals) for s in segments])
+                normals = _eye_normals(segments, lit.normals)
                 lit.normals = "as_given"  # done here, per segment
 
         offsets = np.cumsum([0] + [len(s.positions) for s in segments[:-1]])
@@ -427,19 +427,33 @@ def _object_normals(s: _Segment) -> np.ndarray:
     return np.broadcast_to(np.asarray(s.normal, dtype=np.float64), (len(s.positions), 3))
 
 
-def _eye_normals(s: _Segment, mode: str) -> np.ndarray:
-    """A segment's normals in eye space as the pipeline's vertex stage makes them for its modelview:
-    the inverse transpose, then GL_NORMALIZE or GL_RESCALE_NORMAL (``mode``)."""
-    nm, _, rescale = lowering.normal_transform(np.ascontiguousarray(s.eye_from_object, dtype=np.float64), mode)
-    given = np.asarray(s.normal, dtype=np.float64)[None] if s.normals is None else s.normals
-    eye = given @ nm.T
+def _eye_normals(segments: list, mode: str) -> np.ndarray:
+    """The segments' normals in eye space as the pipeline's vertex stage makes them, each for its
+    own modelview: the inverse transpose, then GL_NORMALIZE or GL_RESCALE_NORMAL (``mode``).
+
+    ``raster.lighting.normal_transform`` per segment, vectorised over them: one stacked
+    inverse (the same LAPACK solve per matrix) unless one is singular.
+    """
+    m3 = np.stack([s.eye_from_object[:3, :3] for s in segments]).astype(np.float64)
+    try:
+        inv = np.linalg.inv(m3)
+        nm = inv.transpose(0, 2, 1)
+        rows = np.linalg.norm(inv[:, 2], axis=1)
+        rescale = np.divide(1.0, rows, out=np.zeros_like(rows), where=rows > 0)
+    except np.linalg.LinAlgError:  # a singular one among them: the pipeline's rule for each
+        parts = [lowering.normal_transform(np.ascontiguousarray(s.eye_from_object, dtype=np.float64), mode)
+                 for s in segments]
+        nm = np.stack([p[0] for p in parts])
+        rescale = np.array([p[2] for p in parts])
+    counts = np.array([len(s.positions) for s in segments])
+    which = np.repeat(np.arange(len(segments)), counts)
+    given = np.concatenate([_object_normals(s) for s in segments])
+    eye = np.einsum("nij,nj->ni", nm[which], given)
     if mode == "normalize":
         length = np.sqrt(np.einsum("ij,ij->i", eye, eye))[:, None]
         eye = np.divide(eye, length, out=eye.copy(), where=length > 0.0)
     elif mode == "rescale":
-        eye = eye * rescale
-    if s.normals is None:
-        eye = np.broadcast_to(eye, (len(s.positions), 3))
+        eye *= rescale[which][:, None]
     return eye
 
 

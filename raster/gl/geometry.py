@@ -78,8 +78,8 @@ def glBegin(ctx, mode):
     ctx.begin_positions = []
     ctx.begin_colors = []
     ctx.begin_normal = ctx.normal
-    ctx.begin_normal_changes = []
-    ctx.begin_material_changes = []
+    if ctx.begin_normal_changes:  # left by a primitive drawn unlit
+        ctx.begin_normal_changes = []
 
 
 @gl_function(in_begin=True)
@@ -90,14 +90,19 @@ def glEnd(ctx):
     ctx.in_begin = False
     pos, col = ctx.begin_positions, ctx.begin_colors
     ctx.begin_positions, ctx.begin_colors = [], []
-    normal_changes, ctx.begin_normal_changes = ctx.begin_normal_changes, []
-    material_changes, ctx.begin_material_changes = ctx.begin_material_changes, []
+    material_changes = ctx.begin_material_changes
+    if material_changes:
+        ctx.begin_material_changes = []
     tris = assembly.triangles(ctx.begin_mode, len(pos), _quad_diagonal(ctx, indexed=False))
-    if len(tris) == 0 or not ctx.lit:
-        _apply_material_changes(ctx, material_changes)  # materials change nothing unlit
+    if len(tris) == 0 or not ctx.enabled[c.GL_LIGHTING]:
+        if material_changes:
+            _apply_material_changes(ctx, material_changes)  # they change nothing unlit
         if len(tris):
-            ctx.submit(np.array(pos, dtype=np.float64), tris, _begin_colors(col))
+            # One colour for the whole primitive (the usual case) needs no colour array.
+            colors = col[0] if col.count(col[0]) == len(col) else np.array(col, dtype=np.float32)
+            ctx.submit(np.array(pos, dtype=np.float64), tris, colors)
         return
+    normal_changes, ctx.begin_normal_changes = ctx.begin_normal_changes, []
     positions = np.array(pos, dtype=np.float64)
     normals = _begin_normals(ctx.begin_normal, normal_changes, len(pos))
     if material_changes:
@@ -113,7 +118,12 @@ def _begin_colors(col: list):
 
 def _begin_normals(first: tuple, changes: list, n: int):
     """The normal of each of ``n`` vertices: ``first``, then each glNormal from its vertex on."""
-    if not changes or all(nv == first for _, nv in changes):
+    if not changes:
+        return first
+    if len(changes) == n and all(i == k for k, (i, _) in enumerate(changes)):  # one before each vertex
+        out = np.array([nv for _, nv in changes], dtype=np.float64)
+        return tuple(out[0].tolist()) if (out == out[0]).all() else out
+    if all(nv == first for _, nv in changes):
         return first
     if all(i == 0 for i, _ in changes):
         return changes[-1][1]
