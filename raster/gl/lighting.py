@@ -95,10 +95,12 @@ def _set_light(ctx, light, pname, values: tuple) -> None:
     if pname in _LIGHT_COLORS:
         new = {_LIGHT_COLORS[pname]: values}
     elif pname == c.GL_POSITION:
-        eye = ctx.modelview @ np.asarray(values, dtype=np.float64)
+        with np.errstate(all="ignore"):  # non-finite values give non-finite lights, as on Mesa
+            eye = ctx.modelview @ np.asarray(values, dtype=np.float64)
         new = {"position": tuple(float(v) for v in eye)}
     elif pname == c.GL_SPOT_DIRECTION:
-        eye = ctx.modelview[:3, :3] @ np.asarray(values, dtype=np.float64)
+        with np.errstate(all="ignore"):
+            eye = ctx.modelview[:3, :3] @ np.asarray(values, dtype=np.float64)
         new = {"spot_direction": tuple(float(v) for v in eye)}
     elif pname == c.GL_SPOT_EXPONENT:
         if not _in_range(values[0], 0.0, 128.0):
