@@ -17,6 +17,16 @@ SECONDARY = 1 << 7  # with INTERP_COLOR: attributes are rgba + specular rgb, add
 PHONG = 1 << 8  # light per pixel: attributes are eye normal and eye position
 PHONG_COLOR = 1 << 9  # with PHONG: the vertex colour follows (colour material)
 PHONG_SEPARATE = 1 << 10  # with PHONG: clamp primary and specular apart before adding them
+TEXTURE = 1 << 11  # sample the bound texture and combine it with the fragment colour
+TEX_MIN_SHIFT = 12  # three bits: kernels.texture's minification filter code
+TEX_MAG_LINEAR = 1 << 15  # magnification filter LINEAR (else NEAREST)
+TEX_WRAP_S_SHIFT = 16  # two bits: kernels.texture's wrap code for s
+TEX_WRAP_T_SHIFT = 18  # two bits: the same for t
+TEX_ENV_SHIFT = 20  # two bits: the texture environment, one of TEX_ENVS
+TEX_SEPARATE = 1 << 22  # with TEXTURE (Gouraud or flat): the specular colour is added after texturing
+
+TEX_ENVS = ("modulate", "replace", "decal", "blend")
+MODULATE, REPLACE, DECAL, BLEND = range(4)
 
 # The order matches GL's enums (GL_NEVER + i), so GL's value minus GL_NEVER is the code.
 NEVER, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS = range(8)
@@ -38,8 +48,12 @@ def describe(key: int) -> str:
         parts.append("phong" + ("+colormaterial" if key & PHONG_COLOR else ""))
     else:
         parts.append("gouraud" if key & INTERP_COLOR else "flat")
-    if key & (SECONDARY | PHONG_SEPARATE):
+    if key & (SECONDARY | PHONG_SEPARATE | TEX_SEPARATE):
         parts.append("separate-specular")
+    if key & TEXTURE:
+        parts.append(f"texture(min={(key >> TEX_MIN_SHIFT) & 7},mag={int(bool(key & TEX_MAG_LINEAR))},"
+                     f"wrap={(key >> TEX_WRAP_S_SHIFT) & 3}{(key >> TEX_WRAP_T_SHIFT) & 3},"
+                     f"{TEX_ENVS[(key >> TEX_ENV_SHIFT) & 3]})")
     if key & PERSPECTIVE:
         parts.append("perspective")
     return "+".join(parts)

@@ -18,6 +18,7 @@ from numba import literally, njit, prange
 from . import key as K
 from .depth import depth_pass
 from .layout import BLOCK, BLOCKS_PER_TILE, TILE
+from . import texture as T
 from .lighting import shade
 from .shade import pack
 
@@ -102,7 +103,7 @@ def _cover_block(key, edges, dblock, pe, pf, mask, w1, w2):
         if key & K.DEPTH_WRITE:
             dblock[k] = z if ok else stored
         mask[k] = ok
-        if key & (K.INTERP_COLOR | K.PHONG):
+        if key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE):
             v1 = l10 + l1x * fi + l1y * fj
             v2 = l20 + l2x * fi + l2y * fj
             if key & K.PERSPECTIVE:
@@ -137,8 +138,8 @@ def _color_at(key, attr, v1, v2, flat):
 
 
 @njit(inline="always")
-def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
-    """Per-pixel lighting at barycentrics (v1, v2): the vertex stage's ``shade``, per pixel."""
+def _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
+    """Per-pixel lighting at barycentrics (v1, v2) into ``lit``: the vertex stage's ``shade``, per pixel."""
     for c in range(7):
         point[c] = attr[0, c] + v1 * attr[1, c] + v2 * attr[2, c]
     nx = point[0]
@@ -157,6 +158,12 @@ def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color
         for c in range(4):
             color[c] = attr[0, 7 + c] + v1 * attr[1, 7 + c] + v2 * attr[2, 7 + c]
     shade(nx, ny, nz, point[3], point[4], point[5], side, lights, material, model, cm[side], color, lit)
+
+
+@njit(inline="always")
+def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
+    """Per-pixel lighting at barycentrics (v1, v2), packed."""
+    _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit)
     if key & K.PHONG_SEPARATE:
         r = min(max(lit[0], 0.0), 1.0) + min(max(lit[4], 0.0), 1.0)
         g = min(max(lit[1], 0.0), 1.0) + min(max(lit[5], 0.0), 1.0)
@@ -182,6 +189,98 @@ def _phong_block(key, ctile, base, mask, w1, w2, attr, side, lights, material, m
         if mask[k]:
             ctile[base + k] = _phong_at(key, attr, w1[k], w2[k], side, lights, material, model, cm,
                                         point, color, lit)
+
+
+@njit(inline="always")
+def _clamp01(v):
+    return min(max(v, np.float32(0.0)), np.float32(1.0))
+
+
+@njit(cache=True, error_model="numpy")
+def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, material, model, cm, point, vcolor,
+                   lit, texels, levels, tparams, env_color, tex_alpha, frag, ts, tt):
+    """Textured colour of the pixels that passed: fragment colour, then texture coordinates,
+    one level of detail per 2x2 quad (llvmpipe's rule), the sample, the texture environment.
+
+    ``tex`` (3, 3) holds s, t, q at vertex 0 and the differences to vertices 1 and 2; ``frag``
+    (64, 7) receives the fragment's primary rgba and secondary rgb.
+    """
+    min_filter = (key >> K.TEX_MIN_SHIFT) & 7
+    mag_filter = 1 if key & K.TEX_MAG_LINEAR else 0
+    wrap_s = (key >> K.TEX_WRAP_S_SHIFT) & 3
+    wrap_t = (key >> K.TEX_WRAP_T_SHIFT) & 3
+    env = (key >> K.TEX_ENV_SHIFT) & 3
+    for k in range(BLOCK_PIXELS):
+        v1 = w1[k]
+        v2 = w2[k]
+        # Coordinates for every pixel, covered or not: a quad's derivatives need all four.
+        q = tex[0, 2] + v1 * tex[1, 2] + v2 * tex[2, 2]
+        inv_q = np.float32(1.0) / q
+        ts[k] = (tex[0, 0] + v1 * tex[1, 0] + v2 * tex[2, 0]) * inv_q
+        tt[k] = (tex[0, 1] + v1 * tex[1, 1] + v2 * tex[2, 1]) * inv_q
+        for c in range(4, 7):
+            frag[k, c] = np.float32(0.0)
+        if not mask[k]:
+            continue
+        if key & K.PHONG:
+            _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, vcolor, lit)
+            if key & K.PHONG_SEPARATE:
+                for c in range(3):
+                    frag[k, c] = _clamp01(np.float32(lit[c]))
+                    frag[k, 4 + c] = _clamp01(np.float32(lit[4 + c]))
+            else:
+                for c in range(3):
+                    frag[k, c] = _clamp01(np.float32(lit[c] + lit[4 + c]))
+            frag[k, 3] = _clamp01(np.float32(lit[3]))
+        elif key & K.INTERP_COLOR:
+            for c in range(4):
+                frag[k, c] = attr[0, c] + v1 * attr[1, c] + v2 * attr[2, c]
+            if key & K.TEX_SEPARATE:
+                for c in range(3):
+                    frag[k, 4 + c] = attr[0, 4 + c] + v1 * attr[1, 4 + c] + v2 * attr[2, 4 + c]
+        else:
+            for c in range(4):
+                frag[k, c] = np.float32((flat >> np.uint32(8 * c)) & np.uint32(255)) / np.float32(255.0)
+    for jq in range(0, BLOCK, 2):
+        for iq in range(0, BLOCK, 2):
+            # llvmpipe's quad: first pixel top-left (GL rows run upward), then its right and lower neighbours.
+            k00 = (jq + 1) * BLOCK + iq
+            k10 = k00 + 1
+            k01 = jq * BLOCK + iq
+            lam = T.quad_lod(ts[k00], tt[k00], ts[k10], tt[k10], ts[k01], tt[k01], tparams, True)
+            for dj in range(2):
+                for di in range(2):
+                    k = (jq + dj) * BLOCK + iq + di
+                    if not mask[k]:
+                        continue
+                    tr, tg, tb, ta = T.sample(texels, levels, tparams, ts[k], tt[k], lam, min_filter, mag_filter,
+                                              wrap_s, wrap_t)
+                    if not tex_alpha:
+                        ta = np.float32(1.0)
+                    fr = frag[k, 0]
+                    fg = frag[k, 1]
+                    fb = frag[k, 2]
+                    fa = frag[k, 3]
+                    if env == K.REPLACE:
+                        r, g, b = tr, tg, tb
+                        a = ta if tex_alpha else fa
+                    elif env == K.DECAL:
+                        r = fr * (np.float32(1.0) - ta) + tr * ta
+                        g = fg * (np.float32(1.0) - ta) + tg * ta
+                        b = fb * (np.float32(1.0) - ta) + tb * ta
+                        a = fa
+                    elif env == K.BLEND:
+                        r = fr * (np.float32(1.0) - tr) + env_color[0] * tr
+                        g = fg * (np.float32(1.0) - tg) + env_color[1] * tg
+                        b = fb * (np.float32(1.0) - tb) + env_color[2] * tb
+                        a = fa * ta
+                    else:  # MODULATE
+                        r = fr * tr
+                        g = fg * tg
+                        b = fb * tb
+                        a = fa * ta
+                    # The secondary (specular) colour is added after texturing (GL_SEPARATE_SPECULAR_COLOR).
+                    cblock[k] = pack(r + frag[k, 4], g + frag[k, 5], b + frag[k, 6], a)
 
 
 @njit(inline="always")
@@ -244,7 +343,8 @@ def _gather_attributes(attrs, v0, v1, v2, off, out):
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area, verts,
-                 flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm, color, depth):
+                 flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
+                 tex_col, texels, levels, tparams, env_color, tex_alpha, color, depth):
     for n_tile in prange(tiles.shape[0]):
         tile = tiles[n_tile]
         ty = tile // tiles_x
@@ -263,6 +363,10 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         lit = np.empty(7)
         pe = np.empty(PE_WIDTH)
         pf = np.empty(PF_WIDTH, dtype=np.float32)
+        tex = np.zeros((3, 3), dtype=np.float32)
+        frag = np.empty((BLOCK_PIXELS, 7), dtype=np.float32)
+        ts = np.empty(BLOCK_PIXELS, dtype=np.float32)
+        tt = np.empty(BLOCK_PIXELS, dtype=np.float32)
         for n in range(tile_start[tile], tile_start[tile + 1]):
             t = tile_tris[n]
             x0 = max(bbox[t, 0] - ox, 0)
@@ -290,6 +394,8 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             if key & (K.INTERP_COLOR | K.PHONG):
                 # Gouraud attributes are per side in attrs; Phong's are shared and the side is per pixel.
                 _gather_attributes(attrs, v0, v1, v2, side * width if not (key & K.PHONG) else 0, attr_t)
+            if key & K.TEXTURE:
+                _gather_attributes(attrs, v0, v1, v2, tex_col, tex)
             q0 = np.float32(1.0)
             q1 = np.float32(1.0)
             q2 = np.float32(1.0)
@@ -300,7 +406,8 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             dq1 = q1 - q0
             dq2 = q2 - q0
             flat = flat_color[t]
-            if (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
+            # (A textured triangle needs whole quads for its level of detail: it takes the block path.)
+            if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
                 _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                 za, zb, zc, ia, q0, dq1, dq2, q1, q2, attr_t, flat,
                                 side, lights, material, model, cm, point, vcolor, lit)
@@ -359,7 +466,11 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                     _cover_block(key, not full, dtile[base:base + BLOCK_PIXELS], pe, pf, mask, w1, w2)
                     if not _any(mask):
                         continue
-                    if key & K.PHONG:
+                    if key & K.TEXTURE:
+                        _texture_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, tex, flat, side,
+                                       lights, material, model, cm, point, vcolor, lit, texels, levels, tparams,
+                                       env_color, tex_alpha, frag, ts, tt)
+                    elif key & K.PHONG:
                         _phong_block(key, ctile, base, mask, w1, w2, attr_t, side, lights, material,
                                      model, cm, point, vcolor, lit)
                     else:
@@ -368,11 +479,12 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
 
 @njit(cache=True)
 def _entry(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area, verts,
-           flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm, color, depth):
+           flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
+           tex_col, texels, levels, tparams, env_color, tex_alpha, color, depth):
     """Hands ``key`` on as a literal, so each key is its own variant, cached on disk."""
     raster_tiles(literally(key), tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area,
                  verts, flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
-                 color, depth)
+                 tex_col, texels, levels, tparams, env_color, tex_alpha, color, depth)
 
 
 _variants = {}

@@ -10,7 +10,9 @@ triangles into a ``Framebuffer`` with a ``DrawState``:
   shading;
 - ``colors``: (N, 4) float RGBA per vertex, or None for ``state.color``;
 - ``normals``: (N, 3) object-space normals, or None for ``state.normal``
-  (read only when ``state.lighting`` is set).
+  (read only when ``state.lighting`` is set or a texture is sphere-mapped);
+- ``texcoords``: (N, 1..4) texture coordinates, or None for
+  ``state.texcoord`` (read only when ``state.texture`` is set).
 
 Each stage is a function from arrays to arrays; the kernels live in
 ``kernels/`` and see only those arrays.  Callers (the scene API and
@@ -30,6 +32,7 @@ from kernels.layout import TILE
 from . import lighting as lowering
 from .framebuffer import Framebuffer
 from .state import DrawState
+from .texgen import texture_coordinates
 
 # Window coordinates stay within +-2**16 pixels after clipping to the guard
 # band, which is what keeps setup's fixed-point arithmetic exact (kernels.setup).
@@ -106,7 +109,7 @@ def draw_rect(fb: Framebuffer, state: DrawState):
     return np.array([x0, y0, x1, y1], dtype=np.int64)
 
 
-def feature_key(state: DrawState, smooth: bool, perspective: bool) -> int:
+def feature_key(state: DrawState, smooth: bool, perspective: bool, packed=None) -> int:
     key = 0
     if state.depth_test:
         key |= K.DEPTH_TEST | (K.DEPTH_FUNCS.index(state.depth_func) << K.DEPTH_FUNC_SHIFT)
@@ -125,7 +128,41 @@ def feature_key(state: DrawState, smooth: bool, perspective: bool) -> int:
             key |= K.SECONDARY
     if perspective:
         key |= K.PERSPECTIVE
+    if packed is not None:
+        key |= (K.TEXTURE | (int(packed.min_filter) << K.TEX_MIN_SHIFT) | (int(packed.wrap_s) << K.TEX_WRAP_S_SHIFT)
+                | (int(packed.wrap_t) << K.TEX_WRAP_T_SHIFT)
+                | (K.TEX_ENVS.index(state.texture.env_mode) << K.TEX_ENV_SHIFT))
+        if packed.mag_filter == 1:
+            key |= K.TEX_MAG_LINEAR
+        if key & K.SECONDARY:
+            # Textured: the specular colour is added after texturing, not inside the colour interpolation.
+            key = (key & ~K.SECONDARY) | K.TEX_SEPARATE
     return key
+
+
+_NO_TEXTURE = (np.zeros(1, dtype=np.uint32), np.zeros((1, 3), dtype=np.int32), np.zeros(12, dtype=np.float32))
+
+
+def texture_stage(state: DrawState, pos, normals, shading: "Shading", texcoords):
+    """The bound texture packed for the kernel and (s, t, q) appended to the attributes, or None."""
+    tex = state.texture
+    if tex is None:
+        return None, shading, 0
+    packed = tex.texture.packed()
+    if not packed.complete:
+        return None, shading, 0  # GL: an incomplete texture turns texturing off, silently
+
+    def normals_eye():
+        nm, _, _ = lowering.normal_transform(np.ascontiguousarray(state.eye_from_object, dtype=np.float64),
+                                             "as_given")
+        n = _normals(normals, len(pos), state) @ nm.T
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+    stq = texture_coordinates(state, tex, pos, texcoords, normals_eye)
+    col = shading.attrs.shape[1]
+    attrs = np.ascontiguousarray(np.concatenate([shading.attrs, stq], axis=1))
+    return packed, shading._replace(attrs=attrs), col
 
 
 class Shading(NamedTuple):
@@ -288,7 +325,7 @@ def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, s
     return out
 
 
-def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None, *,
+def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None, texcoords=None, *,
          specialised: bool = True) -> None:
     """Render one batch of triangles into ``fb`` (see the module docstring).
 
@@ -308,6 +345,7 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
         return
     pos_clip, pos_window, codes, window, guard = transform_vertices(pos, state)
     shading = vertex_shading(state, pos, cols, normals)
+    packed, shading, tex_col = texture_stage(state, pos, normals, shading, texcoords)
     tris, provoking, skip, pos_window, attrs = clip_stage(tris, pos_clip, pos_window, shading.attrs, codes,
                                                           window, guard)
     shading = shading._replace(attrs=attrs)
@@ -320,9 +358,13 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
     if len(tiles) == 0:
         return
-    key = feature_key(state, smooth, perspective)
+    key = feature_key(state, smooth, perspective, packed)
+    texels, levels, tparams = _NO_TEXTURE if packed is None else (packed.texels, packed.levels, packed.params)
+    env_color = np.asarray(state.texture.env_color if packed is not None else (0, 0, 0, 0), dtype=np.float32)
+    tex_alpha = bool(getattr(state.texture.texture, "has_alpha", True)) if packed is not None else True
     two_side = state.lighting is not None and state.lighting.two_side
     run = raster_kernel.rasterize if specialised else raster_kernel.rasterize_generic
     run(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane, s.inv_area,
         s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width, two_side, shading.lights,
-        shading.material, shading.model, shading.cm, fb.color, fb.depth)
+        shading.material, shading.model, shading.cm, tex_col, texels, levels, tparams, env_color, tex_alpha,
+        fb.color, fb.depth)

@@ -90,6 +90,38 @@ class LightingState:
                 raise ValueError(f"lights[{i}].attenuation must not be negative, got {light.attenuation}")
 
 
+TEXTURE_ENVS = ("modulate", "replace", "decal", "blend")
+TEXGEN_MODES = ("object_linear", "eye_linear", "sphere_map")
+
+
+@dataclass
+class TextureState:
+    """GL_TEXTURE_2D on with a complete texture bound.
+
+    ``texture`` is a ``raster.texture.Texture``.  ``matrix`` is the texture
+    matrix applied to (s, t, r, q).  ``gen`` holds, for s, t, r, q, None (the
+    vertex's coordinate) or (mode, plane): mode one of TEXGEN_MODES, plane
+    the four coefficients, an eye-linear plane already taken to eye space by
+    the inverse of the modelview current when it was set (as GL does).
+    """
+
+    texture: object
+    env_mode: str = "modulate"
+    env_color: tuple = (0.0, 0.0, 0.0, 0.0)
+    matrix: np.ndarray = field(default_factory=_identity)
+    gen: tuple = (None, None, None, None)
+
+    def validate(self) -> None:
+        if self.env_mode not in TEXTURE_ENVS:
+            raise ValueError(f"env_mode must be one of {TEXTURE_ENVS}, got {self.env_mode!r}")
+        m = np.asarray(self.matrix)
+        if m.shape != (4, 4) or not np.all(np.isfinite(m)):
+            raise ValueError("texture matrix must be a finite (4, 4) matrix")
+        for g in self.gen:
+            if g is not None and g[0] not in TEXGEN_MODES:
+                raise ValueError(f"texture coordinate generation must be one of {TEXGEN_MODES}, got {g[0]!r}")
+
+
 @dataclass
 class DrawState:
     """Everything that decides how one batch of triangles is drawn.
@@ -115,6 +147,9 @@ class DrawState:
     # The normal used when a lit draw has no per-vertex normals (GL's current normal).
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
     lighting: LightingState | None = None
+    texture: TextureState | None = None
+    # The texture coordinate used when a textured draw has none per vertex (GL's current one).
+    texcoord: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
 
     def validate(self) -> None:
         """Raise ValueError naming the field that is out of its domain."""
@@ -142,3 +177,5 @@ class DrawState:
             raise ValueError(f"depth_range must be finite, got {self.depth_range}")
         if self.lighting is not None:
             self.lighting.validate()
+        if self.texture is not None:
+            self.texture.validate()
