@@ -427,10 +427,10 @@ def test_unimplemented_features_say_so(ctx, drawn):
         gl.glBegin(gl.GL_LINES)
     with pytest.raises(gl.GLError):  # error checking still on: the failed glBegin changed nothing
         gl.glEnable(12345)
-    gl.glEnable(gl.GL_LIGHTING)
-    with pytest.raises(NotImplementedError, match="GL_LIGHTING"):
+    gl.glEnable(gl.GL_FOG)
+    with pytest.raises(NotImplementedError, match="GL_FOG"):
         _tri(gl.GL_TRIANGLES, [(0, 0, 0), (1, 0, 0), (0, 1, 0)])
-    gl.glDisable(gl.GL_LIGHTING)
+    gl.glDisable(gl.GL_FOG)
     _tri(gl.GL_TRIANGLES, [(0, 0, 0), (1, 0, 0), (0, 1, 0)])
     gl.glFlush()
     assert len(drawn) == 1
