@@ -16,7 +16,9 @@ from . import lighting as lowering
 from . import transform
 from .framebuffer import Framebuffer
 from .pipeline import draw
-from .state import CULL_FACES, DEPTH_FUNCS, FRONT_FACES, DrawState, LightingState, LightSource, MaterialState
+from .state import (CULL_FACES, DEPTH_FUNCS, FRONT_FACES, TEXTURE_ENVS, DrawState, LightingState, LightSource,
+                    MaterialState, TextureState)
+from .texture import Texture
 
 
 def _first_bad_row(bad: np.ndarray) -> int:
@@ -142,12 +144,14 @@ class Mesh:
     in [0, 1] or uint8; ``normals`` (N, 3) (computed, angle-weighted, when a
     lit scene needs them and none are given); ``material`` a ``Material`` and
     ``back_material`` the one for back faces under two-sided lighting (the
-    front one if None); ``transform`` the (4, 4) world_from_object matrix.
+    front one if None); ``uvs`` (N, 2) texture coordinates (t = 0 at the
+    bottom of the picture, as GL) and ``texture`` a ``raster.Texture``;
+    ``transform`` the (4, 4) world_from_object matrix.
     Triangles are counter-clockwise when seen from their front.
     """
 
     def __init__(self, positions, indices, colors=None, transform=None, normals=None, material=None,
-                 back_material=None):
+                 back_material=None, uvs=None, texture=None):
         self.positions = _float_array("positions", positions, (3, 4))
         n = len(self.positions)
         idx = np.asarray(indices)
@@ -174,6 +178,16 @@ class Mesh:
                 raise TypeError(f"{name} must be a raster.Material, got {type(m).__name__}")
         self.material = material if material is not None else Material()
         self.back_material = back_material
+        self.uvs = None
+        if uvs is not None:
+            self.uvs = _float_array("uvs", uvs, (2, 3, 4))
+            if len(self.uvs) != n:
+                raise ValueError(f"uvs must have one row per vertex ({n}), got {len(self.uvs)}")
+        if texture is not None and not isinstance(texture, Texture):
+            raise TypeError(f"texture must be a raster.Texture, got {type(texture).__name__}")
+        if texture is not None and self.uvs is None:
+            raise ValueError("a textured mesh needs uvs (raster.texmap computes them for common mappings)")
+        self.texture = texture
 
     def vertex_normals(self, weighting: str = "angle") -> np.ndarray:
         """The given normals, or the area- or angle-weighted average of the faces around each vertex."""
@@ -186,8 +200,9 @@ class Mesh:
         idx = self.indices.reshape(-1)
         normals = np.repeat(lowering.face_normals(self.positions, self.indices), 3, axis=0)
         colors = None if self.colors is None else self.colors[idx]
+        uvs = None if self.uvs is None else self.uvs[idx]
         return Mesh(self.positions[idx], np.arange(len(idx)).reshape(-1, 3), colors, self.transform, normals,
-                    self.material, self.back_material)
+                    self.material, self.back_material, uvs, self.texture)
 
     @staticmethod
     def _colors(colors, n: int) -> np.ndarray:
@@ -369,7 +384,7 @@ def _lighting(scene: Scene, camera: Camera, mesh: Mesh, shading: str, local_view
 def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0.0, 0.0, 1.0),
            depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
            front_face: str = "ccw", shading: str = "smooth", local_viewer: bool = False,
-           two_side: bool = False, separate_specular: bool = False) -> Frame:
+           two_side: bool = False, separate_specular: bool = False, texture_env: str = "modulate") -> Frame:
     """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
 
     ``cull`` is None, "back", "front" or "front_and_back"; ``shading`` is
@@ -397,9 +412,11 @@ def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0
         front_face=_choice("front_face", front_face, FRONT_FACES),
         shade_model="flat" if _choice("shading", shading, ("smooth", "flat", "phong")) == "flat" else "smooth",
     )
+    _choice("texture_env", texture_env, TEXTURE_ENVS)
     for mesh in scene.meshes:
         base.eye_from_object = camera.view @ mesh.transform
         base.lighting = _lighting(scene, camera, mesh, shading, local_viewer, two_side, separate_specular)
         normals = mesh.vertex_normals() if base.lighting is not None else None
-        draw(fb, base, mesh.positions, mesh.indices, mesh.colors, normals)
+        base.texture = None if mesh.texture is None else TextureState(mesh.texture, env_mode=texture_env)
+        draw(fb, base, mesh.positions, mesh.indices, mesh.colors, normals, mesh.uvs)
     return Frame(fb.read_color(), fb.read_depth())

@@ -235,3 +235,32 @@ def test_faceted_mesh_has_face_normals():
     mesh = raster.Mesh(pos, tris).faceted()
     assert len(mesh.positions) == 36
     np.testing.assert_allclose(np.linalg.norm(mesh.normals, axis=1), 1.0)
+
+
+def test_textured_quad_shows_the_texture_upright():
+    # A 2x2 texture, top-down: red, green / blue, white. On a quad filling the view with uvs from (0, 0) at the
+    # bottom-left, the picture appears as given (raster.Texture flips it to GL's rows, t = 0 at the bottom).
+    img = np.array([[[255, 0, 0, 255], [0, 255, 0, 255]], [[0, 0, 255, 255], [255, 255, 255, 255]]], np.uint8)
+    tex = raster.Texture(img, min_filter="nearest", mag_filter="nearest")
+    p = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float)
+    uv = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float)
+    mesh = raster.Mesh(p, [[0, 1, 2], [0, 2, 3]], uvs=uv, texture=tex)
+    f = raster.render(mesh, _ortho_camera(), 8, 8, texture_env="replace")
+    assert (f.color[1, 1, :3] == [255, 0, 0]).all() and (f.color[1, 6, :3] == [0, 255, 0]).all()
+    assert (f.color[6, 1, :3] == [0, 0, 255]).all() and (f.color[6, 6, :3] == [255, 255, 255]).all()
+    # Modulate with the default white: the same picture; with a red vertex colour, only red survives.
+    f = raster.render(raster.Mesh(p, [[0, 1, 2], [0, 2, 3]], uvs=uv, texture=tex, colors=np.tile([1, 0, 0, 1], (4, 1))),
+                      _ortho_camera(), 8, 8)
+    assert (f.color[6, 6, :3] == [255, 0, 0]).all() and (f.color[1, 6, :3] == [0, 0, 0]).all()
+
+
+def test_texture_validation():
+    p = [[0, 0, 0]] * 3
+    with pytest.raises(ValueError, match="needs uvs"):
+        raster.Mesh(p, [[0, 1, 2]], texture=raster.Texture(np.zeros((2, 2, 3), np.uint8)))
+    with pytest.raises(TypeError, match="texture"):
+        raster.Mesh(p, [[0, 1, 2]], uvs=[[0, 0]] * 3, texture=np.zeros((2, 2, 3)))
+    with pytest.raises(ValueError, match="uvs"):
+        raster.Mesh(p, [[0, 1, 2]], uvs=[[0, 0]] * 2)
+    with pytest.raises(ValueError, match="texture_env"):
+        raster.render([], raster.Camera(), 4, 4, texture_env="add")
