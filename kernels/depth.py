@@ -5,7 +5,7 @@ from numba import njit
 from .key import ALWAYS, EQUAL, GEQUAL, GREATER, LEQUAL, LESS, NEVER, NOTEQUAL
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def depth_pass(func, z, stored):
     """Whether a fragment at depth ``z`` passes against ``stored``; ``func`` is a literal."""
     if func == NEVER:

@@ -33,14 +33,14 @@ MODEL_WIDTH = 5
 CM_EMISSION, CM_AMBIENT, CM_DIFFUSE, CM_SPECULAR = 1, 2, 4, 8
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _mat(material, side, base, k, cm, bit, color):
     if cm & bit:
         return color[k]
     return material[side, base + k]
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def shade(nx, ny, nz, px, py, pz, side, lights, material, model, cm, color, out):
     """Light one point; writes primary rgba to out[0:4] and secondary (specular) rgb to out[4:7].
 

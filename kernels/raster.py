@@ -25,7 +25,7 @@ from .shade import pack
 BLOCK_PIXELS = BLOCK * BLOCK
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _perspective(l1, l2, q0, dq1, dq2, q1, q2):
     """Screen-space barycentrics to perspective-correct ones: (l_i / w_i) / sum_j (l_j / w_j)."""
     inv = np.float32(1.0) / (q0 + l1 * dq1 + l2 * dq2)
@@ -42,7 +42,7 @@ PF_Z, PF_L1, PF_L2, PF_Q = 0, 3, 6, 9  # value at the block corner, step in x, s
 PF_WIDTH = 14
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _cover_block(key, edges, dblock, pe, pf, mask, w1, w2):
     """Coverage, depth test and write, barycentrics of one block, into ``mask``, ``w1``, ``w2``.
 
@@ -112,7 +112,7 @@ def _cover_block(key, edges, dblock, pe, pf, mask, w1, w2):
             w2[k] = v2
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _any(mask):
     """Whether any pixel of the block passed (a separate loop: a count inside the block loop halved its speed)."""
     r = False
@@ -121,7 +121,7 @@ def _any(mask):
     return r
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _color_at(key, attr, v1, v2, flat):
     """Gouraud colour at barycentrics (v1, v2), packed; the flat colour otherwise."""
     if key & K.INTERP_COLOR:
@@ -137,7 +137,7 @@ def _color_at(key, attr, v1, v2, flat):
     return flat
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
     """Per-pixel lighting at barycentrics (v1, v2) into ``lit``: the vertex stage's ``shade``, per pixel."""
     for c in range(7):
@@ -160,7 +160,7 @@ def _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, co
     shade(nx, ny, nz, point[3], point[4], point[5], side, lights, material, model, cm[side], color, lit)
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
     """Per-pixel lighting at barycentrics (v1, v2), packed."""
     _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit)
@@ -191,7 +191,7 @@ def _phong_block(key, ctile, base, mask, w1, w2, attr, side, lights, material, m
                                         point, color, lit)
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _clamp01(v):
     return min(max(v, np.float32(0.0)), np.float32(1.0))
 
@@ -283,7 +283,7 @@ def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, mat
                     cblock[k] = pack(r + frag[k, 4], g + frag[k, 5], b + frag[k, 6], a)
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _pixel_offset(x, y):
     """Index inside a tile of pixel (x, y) relative to the tile's corner (kernels.layout)."""
     return ((y >> 3) * BLOCKS_PER_TILE + (x >> 3)) * BLOCK_PIXELS + (y & 7) * BLOCK + (x & 7)
@@ -331,7 +331,7 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
 SMALL_TRIANGLE_PIXELS = 16  # boxes up to this many pixels take the pixel-by-pixel path
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _gather_attributes(attrs, v0, v1, v2, off, out):
     """One side's attributes of a triangle: the value at vertex 0 and the differences to 1 and 2."""
     for c in range(out.shape[1]):

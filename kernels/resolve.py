@@ -10,7 +10,7 @@ from numba import njit, prange
 from .layout import BLOCK, BLOCKS_PER_TILE, TILE
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _offset(x, y):
     """Index inside a tile of pixel (x, y) given relative to the tile's corner."""
     return ((y // BLOCK) * BLOCKS_PER_TILE + x // BLOCK) * (BLOCK * BLOCK) + (y % BLOCK) * BLOCK + x % BLOCK

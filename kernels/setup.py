@@ -35,12 +35,12 @@ HALF = ONE >> 1
 CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _snap(v):
     return np.int64(np.floor(v * ONE + 0.5))
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _edge(xa, ya, xb, yb, edge_ab, edge_c, t, k):
     """Edge a->b as E = A X + B Y + C over fixed-point X, Y; stored for pixel centres.
 
@@ -60,7 +60,7 @@ def _edge(xa, ya, xb, yb, edge_ab, edge_c, t, k):
     edge_c[t, k] = c
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
     """Plane v(x, y) = a x + b y + c through three values at pixel-space points.
 

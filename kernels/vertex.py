@@ -26,7 +26,7 @@ W_EPSILON = 2.0 ** -64  # see raster.clip: only w == 0 needs guarding; the near 
 INSIDE, REJECT, CLIP = 0, 1, 2
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def outcode(x, y, z, w, gx, gy):
     c = 0
     if x < -w:
@@ -57,7 +57,7 @@ def outcode(x, y, z, w, gx, gy):
     return c
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def window_of(x, y, z, w, window, out, i):
     """Perspective divide, viewport and depth range; garbage-free for w <= 0."""
     if w >= W_EPSILON:
@@ -126,7 +126,7 @@ NORMALS_AS_GIVEN, NORMALS_NORMALIZE, NORMALS_RESCALE = 0, 1, 2
 _CHUNKS = 64
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _eye_normal(normals, i, nm, mode, rescale):
     ax = normals[i, 0]
     ay = normals[i, 1]
@@ -147,7 +147,7 @@ def _eye_normal(normals, i, nm, mode, rescale):
     return nx, ny, nz
 
 
-@njit(inline="always")
+@njit(forceinline=True, error_model="numpy")
 def _eye_position(pos_object, i, m):
     ox = pos_object[i, 0]
     oy = pos_object[i, 1]
