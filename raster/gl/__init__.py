@@ -36,10 +36,12 @@ from .pixels import *  # noqa: F401,F403
 from .pixels import __all__ as _pixels
 from .settings import *  # noqa: F401,F403
 from .settings import __all__ as _settings
+from .textures import *  # noqa: F401,F403
+from .textures import __all__ as _textures
 from .constants import GL_PHONG_RASTER  # noqa: F401 - raster's extension, not in __all__ (docs/gl.md)
 
 __all__ = [
     "Context", "current_context", "Error", "GLError", "NoContext",
     "gluLookAt", "gluPerspective", "gluOrtho2D", "gluErrorString",
-    *_constants, *_geometry, *_lighting, *_matrices, *_pixels, *_settings,
+    *_constants, *_geometry, *_lighting, *_matrices, *_pixels, *_settings, *_textures,
 ]

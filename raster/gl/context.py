@@ -38,7 +38,7 @@ from .. import pipeline
 from ..framebuffer import Framebuffer
 from ..state import DrawState
 from . import constants as c
-from . import lightstate
+from . import lightstate, texstate
 from .errors import NoContext
 
 __all__ = ["Context", "current_context"]
@@ -87,7 +87,6 @@ UNIMPLEMENTED = {
     c.GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", c.GL_FOG: "GL_FOG",
     c.GL_POLYGON_OFFSET_FILL: "GL_POLYGON_OFFSET_FILL", c.GL_POLYGON_SMOOTH: "GL_POLYGON_SMOOTH",
     c.GL_POLYGON_STIPPLE: "GL_POLYGON_STIPPLE", c.GL_TEXTURE_1D: "GL_TEXTURE_1D",
-    c.GL_TEXTURE_2D: "GL_TEXTURE_2D",
     **{c.GL_CLIP_PLANE0 + i: f"GL_CLIP_PLANE{i}" for i in range(6)},
 }
 
@@ -122,6 +121,8 @@ class _Segment:
     triangles: np.ndarray  # (M, 3) int64 into this segment's vertices
     normals: np.ndarray | None = None  # (N, 3) float64 object-space normals (lit draws), or None
     normal: tuple = (0.0, 0.0, 1.0)  # the constant normal when ``normals`` is None
+    texcoords: np.ndarray | None = None  # (N, 4) float64 texture coordinates (textured draws), or None
+    texcoord: tuple = (0.0, 0.0, 0.0, 1.0)  # the constant coordinate when ``texcoords`` is None
 
 
 class Context:
@@ -183,6 +184,10 @@ class Context:
         self.color_material_mode = c.GL_AMBIENT_AND_DIFFUSE
         self._lighting_key = None  # lightstate.lighting_key, cached until lighting_changed()
 
+        # -- texturing (raster.gl.texstate)
+        self.tex = texstate.TexState()
+        self.texcoord = (0.0, 0.0, 0.0, 1.0)  # current texture coordinate (s, t, r, q)
+
         # -- glBegin/glEnd
         self.in_begin = False
         self.begin_mode = None
@@ -191,6 +196,8 @@ class Context:
         self.begin_normal = self.normal  # the current normal at glBegin
         self.begin_normal_changes: list = []  # (vertex index, normal) of glNormal calls inside
         self.begin_material_changes: list = []  # (vertex index, face, field, value) of glMaterial calls inside
+        self.begin_texcoord = self.texcoord  # the current texture coordinate at glBegin
+        self.begin_texcoord_changes: list = []  # (vertex index, coordinate) of glTexCoord calls inside
 
         # -- the pending batch
         self._batch_key = None
@@ -278,7 +285,7 @@ class Context:
         return (
             self.projection.tobytes(), self.viewport, self.depth_range,
             self.enabled[c.GL_DEPTH_TEST], self.depth_func, self.depth_write, cull,
-            self.front_face, self.shade_model, scissor, lighting,
+            self.front_face, self.shade_model, scissor, lighting, texstate.texture_key(self),
         )
 
     def _check_implemented(self) -> None:
@@ -290,14 +297,17 @@ class Context:
             )
 
     def submit(self, positions: np.ndarray, triangles: np.ndarray, colors, normals=None, *,
-               unlit: bool = False) -> None:
+               unlit: bool = False, texcoords=None) -> None:
         """Queue one draw.
 
         ``positions`` (N, 4) float64 in object space, ``triangles`` (M, 3)
         int64 into them, ``colors`` (N, 4) float RGBA per vertex or one RGBA
         tuple for all (unclamped, as GL's current colour is kept);
         ``normals`` (N, 3) float64 object-space normals, one tuple for all,
-        or None for the current normal (read only with GL_LIGHTING on).
+        or None for the current normal (read only with GL_LIGHTING on or a
+        sphere-mapped texture); ``texcoords`` (N, 4) float64 texture
+        coordinates, one tuple for all, or None for the current one (read
+        only while texturing).
         ``unlit`` draws without lighting whatever GL_LIGHTING says (colours
         lit already, see raster.gl.geometry's per-vertex materials).
         """
@@ -333,12 +343,20 @@ class Context:
                 seg = _Segment(mv.copy(), positions, None, _nan_to_one(colors), triangles)
             else:
                 seg = _Segment(mv.copy(), positions, colors, None, triangles)
+        if lit or (key[-1] is not None and texstate.sphere_mapped(self)):
             if normals is None:
                 normals = self.normal
             if isinstance(normals, tuple):
                 seg.normal = normals
             else:
                 seg.normals = normals
+        if key[-1] is not None:
+            if texcoords is None:
+                texcoords = self.texcoord
+            if isinstance(texcoords, tuple):
+                seg.texcoord = texcoords
+            else:
+                seg.texcoords = texcoords
         self._segments.append(seg)
 
     def _draw_state(self, lit: bool) -> DrawState:
@@ -356,6 +374,7 @@ class Context:
             shade_model=SHADE_MODELS[self.shade_model],
             scissor=key[9],
             lighting=lightstate.lighting_state(self) if lit else None,
+            texture=texstate.texture_state(self) if key[-1] is not None else None,
         )
 
     def flush(self) -> None:
@@ -411,14 +430,32 @@ class Context:
             # takes into the lighting equation enters it unclamped.
             colors = _clamp_colors(colors) if lit is None else _nan_to_one_array(colors)
 
+        texcoords = None
+        tex = state.texture
+        if tex is not None:
+            if all(s.texcoords is None for s in segments) and len({s.texcoord for s in segments}) == 1:
+                state.texcoord = segments[0].texcoord
+            else:
+                texcoords = np.concatenate([
+                    s.texcoords if s.texcoords is not None
+                    else np.broadcast_to(np.asarray(s.texcoord, np.float64), (len(s.positions), 4))
+                    for s in segments])
+            if lit is None and any(g is not None and g[0] == "sphere_map" for g in tex.gen):
+                # Sphere mapping reads the normals; texgen batches share one modelview (the draw key).
+                if all(s.normals is None for s in segments) and len({s.normal for s in segments}) == 1:
+                    state.normal = segments[0].normal
+                else:
+                    normals = np.concatenate([_object_normals(s) for s in segments])
+
         self.pipeline_draws += 1
         self.segments_drawn += len(segments)
         positions = np.ascontiguousarray(positions)
         triangles = np.ascontiguousarray(triangles, dtype=np.int64)
-        if lit is None:
+        if lit is None and tex is None:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors)
         else:
-            pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals)
+            pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals,
+                          texcoords=texcoords)
 
 
 def _object_normals(s: _Segment) -> np.ndarray:

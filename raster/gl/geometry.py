@@ -80,6 +80,9 @@ def glBegin(ctx, mode):
     ctx.begin_normal = ctx.normal
     if ctx.begin_normal_changes:  # left by a primitive drawn unlit
         ctx.begin_normal_changes = []
+    ctx.begin_texcoord = ctx.texcoord
+    if ctx.begin_texcoord_changes:
+        ctx.begin_texcoord_changes = []
 
 
 @gl_function(in_begin=True)
@@ -94,21 +97,33 @@ def glEnd(ctx):
     if material_changes:
         ctx.begin_material_changes = []
     tris = assembly.triangles(ctx.begin_mode, len(pos), _quad_diagonal(ctx, indexed=False))
+    tc_changes = ctx.begin_texcoord_changes
+    if tc_changes:
+        ctx.begin_texcoord_changes = []
+    texcoords = None
+    if ctx.enabled[c.GL_TEXTURE_2D] and len(tris):
+        # The coordinate of each vertex: the current one at glBegin, then each glTexCoord from its vertex on.
+        texcoords = _begin_normals(ctx.begin_texcoord, tc_changes, len(pos))
     if len(tris) == 0 or not ctx.enabled[c.GL_LIGHTING]:
         if material_changes:
             _apply_material_changes(ctx, material_changes)  # they change nothing unlit
         if len(tris):
             # One colour for the whole primitive (the usual case) needs no colour array.
             colors = col[0] if col.count(col[0]) == len(col) else np.array(col, dtype=np.float32)
-            ctx.submit(np.array(pos, dtype=np.float64), tris, colors)
+            normals = None
+            if texcoords is not None and ctx.enabled[c.GL_TEXTURE_GEN_S] | ctx.enabled[c.GL_TEXTURE_GEN_T]:
+                normal_changes, ctx.begin_normal_changes = ctx.begin_normal_changes, []
+                normals = _begin_normals(ctx.begin_normal, normal_changes, len(pos))  # for sphere mapping
+            ctx.submit(np.array(pos, dtype=np.float64), tris, colors, normals, texcoords=texcoords)
         return
     normal_changes, ctx.begin_normal_changes = ctx.begin_normal_changes, []
     positions = np.array(pos, dtype=np.float64)
     normals = _begin_normals(ctx.begin_normal, normal_changes, len(pos))
     if material_changes:
-        _draw_with_material_changes(ctx, positions, tris, _begin_colors(col), normals, material_changes)
+        _draw_with_material_changes(ctx, positions, tris, _begin_colors(col), normals, material_changes,
+                                    texcoords)
     else:
-        ctx.submit(positions, tris, _begin_colors(col), normals)
+        ctx.submit(positions, tris, _begin_colors(col), normals, texcoords=texcoords)
 
 
 def _begin_colors(col: list):
@@ -151,7 +166,7 @@ def _apply_material_changes(ctx, changes: list) -> None:
     ctx.lighting_changed()
 
 
-def _draw_with_material_changes(ctx, positions, tris, colors, normals, changes) -> None:
+def _draw_with_material_changes(ctx, positions, tris, colors, normals, changes, texcoords=None) -> None:
     """A primitive with glMaterial between its vertices: each vertex is lit with the material
     in force when it was given, as GL lights it.
 
@@ -204,14 +219,15 @@ def _draw_with_material_changes(ctx, positions, tris, colors, normals, changes) 
         used = np.unique(sub)
         local = np.searchsorted(used, sub)
         pos = positions[used]
+        tc = texcoords if texcoords is None or isinstance(texcoords, tuple) else texcoords[used]
         if k < 0:
-            ctx.submit(pos, local, lit_colors[used], unlit=True)
+            ctx.submit(pos, local, lit_colors[used], unlit=True, texcoords=tc)
             continue
         ctx.materials = {c.GL_FRONT: distinct[k][0], c.GL_BACK: distinct[k][1]}
         ctx.lighting_changed()
         col = colors if isinstance(colors, tuple) else colors[used]
         nrm = normals if isinstance(normals, tuple) else normals[used]
-        ctx.submit(pos, local, col, nrm)
+        ctx.submit(pos, local, col, nrm, texcoords=tc)
     ctx.materials = {c.GL_FRONT: states[-1][0], c.GL_BACK: states[-1][1]}
     for _, face, field, value in changes:
         if field == "color_indexes":
@@ -563,12 +579,20 @@ def _arrays_draw(ctx, mode, count, triangles):
             np.multiply(crows, np.float32(1.0 / scale), out=colors[:, : cspec.size], casting="unsafe")
     normals = None
     nspec = ctx.arrays.get(c.GL_NORMAL_ARRAY)
-    if ctx.lit and ctx.client_enabled[c.GL_NORMAL_ARRAY] and nspec is not None:
+    textured = ctx.enabled[c.GL_TEXTURE_2D]
+    if (ctx.lit or textured) and ctx.client_enabled[c.GL_NORMAL_ARRAY] and nspec is not None:
         normals = _rows(nspec, count).astype(np.float64)
         scale = _NORMAL_TYPES[nspec.gl_type][1]
         if scale is not None:
             normals = np.maximum(normals / scale, -1.0)
-    ctx.submit(positions, triangles, colors, normals)
+    texcoords = None
+    tspec = ctx.arrays.get(c.GL_TEXTURE_COORD_ARRAY)
+    if textured and ctx.client_enabled[c.GL_TEXTURE_COORD_ARRAY] and tspec is not None:
+        trows = _rows(tspec, count)
+        texcoords = np.zeros((count, 4), dtype=np.float64)
+        texcoords[:, 3] = 1.0
+        texcoords[:, : tspec.size] = trows
+    ctx.submit(positions, triangles, colors, normals, texcoords=texcoords)
 
 
 @gl_function()

@@ -230,6 +230,13 @@ _QUERIES = {
     c.GL_LIGHT_MODEL_COLOR_CONTROL: lambda ctx: (_INT, ctx.color_control),
     c.GL_COLOR_MATERIAL_FACE: lambda ctx: (_INT, ctx.color_material_face),
     c.GL_COLOR_MATERIAL_PARAMETER: lambda ctx: (_INT, ctx.color_material_mode),
+    c.GL_TEXTURE_BINDING_2D: lambda ctx: (_INT, ctx.tex.bound),
+    c.GL_CURRENT_TEXTURE_COORDS: lambda ctx: (_FLOAT, ctx.texcoord),
+    c.GL_MAX_TEXTURE_SIZE: lambda ctx: (_INT, 16384),
+    c.GL_TEXTURE_COORD_ARRAY_SIZE: lambda ctx: (_INT, _array_field(ctx, c.GL_TEXTURE_COORD_ARRAY, "size", 4)),
+    c.GL_TEXTURE_COORD_ARRAY_TYPE: lambda ctx: (_INT, _array_field(ctx, c.GL_TEXTURE_COORD_ARRAY, "gl_type",
+                                                                   c.GL_FLOAT)),
+    c.GL_TEXTURE_COORD_ARRAY_STRIDE: lambda ctx: (_INT, _array_field(ctx, c.GL_TEXTURE_COORD_ARRAY, "stride", 0)),
 }
 for _cap in CAPABILITIES:
     _QUERIES[_cap] = (lambda cap: lambda ctx: (_BOOL, ctx.enabled[cap]))(_cap)
