@@ -6,14 +6,12 @@ of tests/gl_scenes.py) through raster.gl and through Mesa's llvmpipe
 
 - colour with ``imagecmp.DEFAULT``, the tolerance measured between llvmpipe
   and softpipe (tests/data/mesa_tolerance.md);
-- depth within ``imagecmp.DEPTH_ATOL`` plus one sub-pixel step (1/256 pixel)
-  times the local depth gradient, at all but ``imagecmp.DEPTH_MAX_BAD``
-  pixels.  The gradient term is there because both renderers snap vertices
-  to 1/256 pixel for coverage but raster sets its depth plane up from the
-  snapped positions and llvmpipe from the unsnapped ones (measured: the
-  residue beyond DEPTH_ATOL is within that term but for a few dozen edge
-  pixels per scene).  A wrong depth function, range or mask moves depth by
-  far more than that.
+- depth within ``imagecmp.DEPTH_ATOL`` (the llvmpipe/softpipe measurement)
+  at all but ``imagecmp.DEPTH_MAX_BAD`` pixels.  Both renderers snap
+  vertices to 1/256 pixel for coverage and set the depth plane up from the
+  unsnapped positions.  (``compare_depth_with_mesa(..., slack=True)`` also
+  allows one sub-pixel step times the local depth gradient, the error of a
+  plane through snapped positions, for scenes that need it.)
 
 On failure the images (raster as "actual", Mesa as "expected", and their
 difference) are written to tests/output/.
@@ -89,9 +87,9 @@ def _depth_slope(depth: np.ndarray) -> np.ndarray:
     return slope
 
 
-def compare_depth_with_mesa(actual, expected, name):
+def compare_depth_with_mesa(actual, expected, name, slack=False):
     actual = np.asarray(actual, dtype=np.float64)
-    allowed = imagecmp.DEPTH_ATOL + _depth_slope(expected) / 256.0
+    allowed = imagecmp.DEPTH_ATOL + (_depth_slope(expected) / 256.0 if slack else 0.0)
     bad = ~(np.abs(actual - expected) <= allowed)
     if bad.sum() <= imagecmp.DEPTH_MAX_BAD:
         return
@@ -99,7 +97,7 @@ def compare_depth_with_mesa(actual, expected, name):
         imagecmp.compare_depth(actual, expected, max_bad_pixels=-1, name=name)
     except AssertionError as e:
         raise AssertionError(
-            f"{name}: {int(bad.sum())} depths beyond DEPTH_ATOL + gradient / 256 "
+            f"{name}: {int(bad.sum())} depths beyond DEPTH_ATOL{' + gradient / 256' if slack else ''} "
             f"(allowed {imagecmp.DEPTH_MAX_BAD})\n{e}"
         ) from None
 
