@@ -39,13 +39,13 @@ def _halve(img):
     return np.floor(f + 0.5).astype(np.uint8)
 
 
-def _upload_levels(GL, img, fmt):
+def _upload_levels(GL, img, fmt, only_base=False):
     GL.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1)
     level = 0
     while True:
         h, w = img.shape[:2]
         GL.glTexImage2D(GL.GL_TEXTURE_2D, level, fmt, w, h, 0, fmt, GL.GL_UNSIGNED_BYTE, img)
-        if w == 1 and h == 1:
+        if (w == 1 and h == 1) or only_base:
             break
         img = _halve(img)
         level += 1
@@ -116,17 +116,17 @@ def magnify(GL, GLU, w, h, filter_name):
     _quad(GL, 0.0, 1.0, 0.0, 1.0, -0.8, 0.8, -0.8, 0.8)
 
 
-def ground(GL, GLU, w, h, min_name, arrays=False):
+def ground(GL, GLU, w, h, min_name, arrays=False, only_base=False, mag_name="GL_LINEAR"):
     """A receding checkerboard plane with mipmaps uploaded level by level, through client arrays."""
     _begin(GL, GLU, w, h, persp=True)
     GLU.gluLookAt(0.0, 1.0, 3.0, 0.0, 0.6, -10.0, 0.0, 1.0, 0.0)
     _bind_new(GL)
-    _upload_levels(GL, _checker(64, cells=16), GL.GL_RGB)
-    _params(GL, getattr(GL, min_name), GL.GL_LINEAR, GL.GL_REPEAT, GL.GL_REPEAT)
+    _upload_levels(GL, _checker(64, cells=8), GL.GL_RGB, only_base)
+    _params(GL, getattr(GL, min_name), getattr(GL, mag_name), GL.GL_REPEAT, GL.GL_REPEAT)
     GL.glEnable(GL.GL_TEXTURE_2D)
     GL.glEnable(GL.GL_DEPTH_TEST)
     pos = np.array([[-6, 0, 2], [6, 0, 2], [6, 0, -40], [-6, 0, -40]], np.float32)
-    tc = np.array([[0, 0], [6, 0], [6, 42], [0, 42]], np.float32)
+    tc = np.array([[0, 0], [3, 0], [3, 16], [0, 16]], np.float32)
     if arrays:
         GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
         GL.glEnableClientState(GL.GL_TEXTURE_COORD_ARRAY)
