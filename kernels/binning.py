@@ -14,55 +14,65 @@ from numba import njit, prange
 from .layout import TILE
 
 
+TILE_SHIFT = 6  # log2(TILE); boxes are clamped to the framebuffer, never negative
+assert 1 << TILE_SHIFT == TILE
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
-def _count(valid, bbox, tiles_x, chunks, counts):
-    n = valid.shape[0]
+def _count(order, bbox, tiles_x, chunks, counts):
+    n = order.shape[0]
     for c in prange(chunks):
         lo = n * c // chunks
         hi = n * (c + 1) // chunks
         row = counts[c]
-        for t in range(lo, hi):
-            if valid[t]:
-                tx0 = bbox[t, 0] // TILE
-                ty0 = bbox[t, 1] // TILE
-                tx1 = bbox[t, 2] // TILE
-                ty1 = bbox[t, 3] // TILE
-                for ty in range(ty0, ty1 + 1):
-                    for tx in range(tx0, tx1 + 1):
-                        row[ty * tiles_x + tx] += 1
+        for m in range(lo, hi):
+            t = order[m]
+            tx0 = bbox[t, 0] >> TILE_SHIFT
+            ty0 = bbox[t, 1] >> TILE_SHIFT
+            tx1 = bbox[t, 2] >> TILE_SHIFT
+            ty1 = bbox[t, 3] >> TILE_SHIFT
+            for ty in range(ty0, ty1 + 1):
+                for tx in range(tx0, tx1 + 1):
+                    row[ty * tiles_x + tx] += 1
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _write(valid, bbox, tiles_x, chunks, offsets, tile_tris):
-    n = valid.shape[0]
+def _write(order, bbox, tiles_x, chunks, offsets, tile_tris):
+    n = order.shape[0]
     for c in prange(chunks):
         lo = n * c // chunks
         hi = n * (c + 1) // chunks
         at = offsets[c]
-        for t in range(lo, hi):
-            if valid[t]:
-                tx0 = bbox[t, 0] // TILE
-                ty0 = bbox[t, 1] // TILE
-                tx1 = bbox[t, 2] // TILE
-                ty1 = bbox[t, 3] // TILE
-                for ty in range(ty0, ty1 + 1):
-                    for tx in range(tx0, tx1 + 1):
-                        k = ty * tiles_x + tx
-                        tile_tris[at[k]] = t
-                        at[k] += 1
+        for m in range(lo, hi):
+            t = order[m]
+            tx0 = bbox[t, 0] >> TILE_SHIFT
+            ty0 = bbox[t, 1] >> TILE_SHIFT
+            tx1 = bbox[t, 2] >> TILE_SHIFT
+            ty1 = bbox[t, 3] >> TILE_SHIFT
+            for ty in range(ty0, ty1 + 1):
+                for tx in range(tx0, tx1 + 1):
+                    k = ty * tiles_x + tx
+                    tile_tris[at[k]] = t
+                    at[k] += 1
 
 
 def bin_triangles(valid, bbox, tiles_x, tiles_y, chunks=8):
-    """Return (tile_start, tile_tris) for the valid triangles."""
+    """Return (tile_start, tile_tris) for the valid triangles.
+
+    The valid ones are listed first (in order): a dense mesh has many
+    triangles that cover no pixel centre, and testing each one in both passes
+    cost more in mispredicted branches than the list costs to make.
+    """
     ntiles = tiles_x * tiles_y
-    chunks = max(1, min(chunks, valid.shape[0]))
+    order = np.flatnonzero(valid).astype(np.int32)
+    chunks = max(1, min(chunks, order.shape[0]))
     counts = np.zeros((chunks, ntiles), dtype=np.int64)
-    _count(valid, bbox, tiles_x, chunks, counts)
+    _count(order, bbox, tiles_x, chunks, counts)
     per_tile = counts.sum(axis=0)
     tile_start = np.zeros(ntiles + 1, dtype=np.int64)
     np.cumsum(per_tile, out=tile_start[1:])
     # Chunk c of tile k starts after the tile's start and the earlier chunks' counts.
     offsets = tile_start[:-1][None, :] + np.cumsum(counts, axis=0) - counts
     tile_tris = np.empty(int(tile_start[-1]), dtype=np.int32)
-    _write(valid, bbox, tiles_x, chunks, np.ascontiguousarray(offsets), tile_tris)
+    _write(order, bbox, tiles_x, chunks, np.ascontiguousarray(offsets), tile_tris)
     return tile_start, tile_tris
