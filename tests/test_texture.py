@@ -223,3 +223,114 @@ def test_matches_mesa(name):
     # The control changes only the feature under test: raster must then draw a visibly other picture.
     r = imagecmp.diff_images(S.raster_image(control, SIZE, SIZE), expected)
     assert r.n_bad >= CONTROL_MIN_BAD, f"control of {name} differs at only {r.n_bad} pixels"
+
+
+# ---------------------------------------------------------------------------
+# (2) Analytic checks, raster alone
+
+
+def _draw(state, positions, tris, texcoords, w, h, clear=(0.0, 0.0, 0.0, 1.0), normals=None):
+    from raster import pipeline
+    from raster.framebuffer import Framebuffer
+
+    fb = Framebuffer(w, h)
+    fb.clear(color=clear, depth=1.0)
+    pipeline.draw(fb, state, np.asarray(positions, np.float64), np.asarray(tris, np.int64),
+                  normals=None if normals is None else np.asarray(normals, np.float64),
+                  texcoords=np.asarray(texcoords, np.float64))
+    return fb.read_color()
+
+
+# Level i of a 256x256 chain is the constant LEVEL_RGB[i]: the rendered colour says which level was
+# sampled, and a blend of two says by how much.  Neighbouring colours sum to even numbers, so a
+# half-and-half blend is an exact 8-bit value.
+LEVEL_RGB = [(200, 0, 0), (0, 200, 0), (0, 0, 200), (200, 200, 0), (0, 200, 200), (200, 0, 200), (100, 100, 100),
+             (50, 50, 50), (250, 250, 250)]
+
+
+def constant_level_texture(**params):
+    from raster.texture import Texture
+
+    tex = Texture.empty()
+    for i, lv in enumerate(S.constant_levels(256, [(*c, 255) for c in LEVEL_RGB])):
+        tex.set_level(i, lv)
+    for k, v in params.items():
+        setattr(tex, k, v)
+    return tex
+
+
+def _square(tex, st, size=64, env="replace"):
+    """A size x size window filled by one square (ortho), texture coordinates ``st`` at its four corners."""
+    from raster import transform
+    from raster.state import DrawState, TextureState
+
+    state = DrawState(clip_from_eye=transform.ortho(0, size, 0, size, -1, 1), viewport=(0, 0, size, size),
+                      texture=TextureState(texture=tex, env_mode=env))
+    pos = [(0, 0), (size, 0), (size, size), (0, size)]
+    return _draw(state, pos, [(0, 1, 2), (0, 2, 3)], st, size, size)
+
+
+def _rotated_square(tex, a, size=64):
+    """(u, v) = a (x - y + size, x + y) in texels of a 256 base: rho^2 = 2 a^2 exactly, at every pixel."""
+    corners = np.array([(0, 0), (size, 0), (size, size), (0, size)], np.float64)
+    uv = np.stack([a * (corners[:, 0] - corners[:, 1] + size), a * (corners[:, 0] + corners[:, 1])], -1) / 256.0
+    return _square(tex, uv)
+
+
+def _rgb(img):
+    return img[..., :3].reshape(-1, 3).astype(int)
+
+
+@pytest.mark.parametrize("min_filter", ["nearest_mipmap_nearest", "linear_mipmap_nearest", "nearest_mipmap_linear",
+                                        "linear_mipmap_linear"])
+@pytest.mark.parametrize("side, level", [(256, 0), (128, 1), (64, 2), (32, 3), (16, 4)])
+def test_lambda_picks_the_level(min_filter, side, level):
+    """256 texels on `side` pixels: rho = 256 / side, lambda = log2 rho, an integer: that level alone."""
+    tex = constant_level_texture(min_filter=min_filter)
+    got = _rgb(_square(tex, [(0, 0), (1, 0), (1, 1), (0, 1)], size=side))
+    assert (got == LEVEL_RGB[level]).all(), f"levels seen: {np.unique(got, axis=0).tolist()}"
+
+
+@pytest.mark.parametrize("min_filter", ["linear_mipmap_linear", "nearest_mipmap_linear"])
+@pytest.mark.parametrize("a, lo", [(2.0, 1), (4.0, 2), (1.0, 0)])
+def test_trilinear_blends_two_levels_exactly(min_filter, a, lo):
+    """rho^2 = 2 a^2 = 8, 32, 2: lambda = 1.5, 2.5, 0.5 (fast_log2 is exact at powers of two): half of each."""
+    got = _rgb(_rotated_square(constant_level_texture(min_filter=min_filter), a))
+    want = (np.array(LEVEL_RGB[lo]) + np.array(LEVEL_RGB[lo + 1])) // 2
+    assert (got == want).all(), f"colours seen: {np.unique(got, axis=0).tolist()}, want {want.tolist()}"
+
+
+def test_nearest_mipmap_nearest_between_levels():
+    """lambda = 1.5 and 2.5 under nearest-mipmap-nearest: ceil(lambda + 1/2) - 1 = 1 and 2, no blend."""
+    tex = constant_level_texture(min_filter="nearest_mipmap_nearest")
+    assert (_rgb(_rotated_square(tex, 2.0)) == LEVEL_RGB[1]).all()
+    assert (_rgb(_rotated_square(tex, 4.0)) == LEVEL_RGB[2]).all()
+
+
+def test_magnification_minification_switch_over():
+    """c = 0 (Mesa's): lambda = -0.5 and 0 magnify (base level only), lambda = 0.5 already blends in level 1."""
+    tex = constant_level_texture(min_filter="linear_mipmap_linear", mag_filter="nearest")
+    assert (_rgb(_rotated_square(tex, 0.5)) == LEVEL_RGB[0]).all()  # rho^2 = 1/2
+    assert (_rgb(_square(tex, [(0, 0), (1, 0), (1, 1), (0, 1)], size=256)) == LEVEL_RGB[0]).all()  # rho = 1
+    want = (np.array(LEVEL_RGB[0]) + LEVEL_RGB[1]) // 2
+    assert (_rgb(_rotated_square(tex, 1.0)) == want).all()  # rho^2 = 2
+
+
+ST01 = [(0, 0), (1, 0), (1, 1), (0, 1)]
+
+
+@pytest.mark.parametrize("params, want", [
+    (dict(max_lod=1.0), LEVEL_RGB[1]),  # lambda 2 clamped down to 1
+    (dict(min_lod=3.0), LEVEL_RGB[3]),  # lambda 2 clamped up to 3
+    (dict(max_lod=1.5, min_filter="linear_mipmap_linear"), tuple((np.array(LEVEL_RGB[1]) + LEVEL_RGB[2]) // 2)),
+    (dict(max_level=1), LEVEL_RGB[1]),  # never past max_level
+    (dict(base_level=1), LEVEL_RGB[2]),  # lambda counts in base-level texels: 128 on 64 pixels, lambda 1
+    (dict(base_level=2, max_level=3), LEVEL_RGB[2]),  # magnified (64 on 64 pixels): the base level
+    (dict(base_level=3), LEVEL_RGB[3]),  # 32 texels on 64 pixels: lambda = -1, magnified: the base level
+])
+def test_lod_and_level_clamps(params, want):
+    """256 texels on 64 pixels: lambda = 2 from level 0."""
+    p = dict(min_filter="nearest_mipmap_nearest")
+    p.update(params)
+    got = _rgb(_square(constant_level_texture(**p), ST01))
+    assert (got == want).all(), f"colours seen: {np.unique(got, axis=0).tolist()}, want {list(want)}"
