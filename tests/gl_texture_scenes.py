@@ -99,7 +99,8 @@ def wrap(GL, GLU, w, h, wrap_name, filter_name="GL_LINEAR"):
     _params(GL, f, f, mode, mode)
     GL.glTexParameterfv(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_BORDER_COLOR, (1.0, 0.5, 0.0, 1.0))
     GL.glEnable(GL.GL_TEXTURE_2D)
-    _quad(GL, -2.0, 3.0, -2.0, 3.0, -0.95, 0.95, -0.95, 0.95)
+    GL.glRotatef(7.0, 0, 0, 1)  # texel edges off the pixel rows and columns (no exact nearest ties)
+    _quad(GL, -2.0, 3.0, -2.0, 3.0, -0.85, 0.85, -0.85, 0.85)
 
 
 def magnify(GL, GLU, w, h, filter_name):

@@ -219,7 +219,9 @@ def _cases():
     for i, wm in enumerate(WRAPS):
         other = WRAPS[(i + 1) % 4]
         yield f"wrap-{wm[3:].lower()}", S.wrap, (wm,), (other,)
-        yield f"wrap-{wm[3:].lower()}-nearest", S.wrap, (wm, "GL_NEAREST"), (other, "GL_NEAREST")
+        # With GL_NEAREST, GL_CLAMP never reaches the border: it draws as GL_CLAMP_TO_EDGE.
+        near_other = "GL_REPEAT" if wm == "GL_CLAMP" else other
+        yield f"wrap-{wm[3:].lower()}-nearest", S.wrap, (wm, "GL_NEAREST"), (near_other, "GL_NEAREST")
     yield "magnify-nearest", S.magnify, ("GL_NEAREST",), ("GL_LINEAR",)
     yield "magnify-linear", S.magnify, ("GL_LINEAR",), ("GL_NEAREST",)
     for i, f in enumerate(FILTERS):
@@ -231,7 +233,9 @@ def _cases():
     for i, e in enumerate(ENVS):
         other = ENVS[(i + 1) % 4]
         yield f"env-{e[3:].lower()}", S.env, (e,), (other,)
-        yield f"env-{e[3:].lower()}-rgb", S.env, (e, False, "GL_RGB"), (other, False, "GL_RGB")
+        # On an RGB texture GL_REPLACE and GL_DECAL are the same function: the control is GL_MODULATE.
+        rgb_other = "GL_REPLACE" if e == "GL_MODULATE" else "GL_MODULATE"
+        yield f"env-{e[3:].lower()}-rgb", S.env, (e, False, "GL_RGB"), (rgb_other, False, "GL_RGB")
         yield f"env-{e[3:].lower()}-lit", S.env, (e, True), (other, True)
     yield "separate-specular", S.separate_specular, (True,), (False,)
     yield "single-color-specular", S.separate_specular, (False,), (True,)

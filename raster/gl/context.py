@@ -451,11 +451,13 @@ class Context:
         self.segments_drawn += len(segments)
         positions = np.ascontiguousarray(positions)
         triangles = np.ascontiguousarray(triangles, dtype=np.int64)
-        if lit is None and tex is None:
-            pipeline.draw(self.framebuffer, state, positions, triangles, colors)
-        else:
+        if tex is not None:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals,
                           texcoords=texcoords)
+        elif lit is None:
+            pipeline.draw(self.framebuffer, state, positions, triangles, colors)
+        else:
+            pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals)
 
 
 def _object_normals(s: _Segment) -> np.ndarray:
