@@ -334,3 +334,92 @@ def test_lod_and_level_clamps(params, want):
     p.update(params)
     got = _rgb(_square(constant_level_texture(**p), ST01))
     assert (got == want).all(), f"colours seen: {np.unique(got, axis=0).tolist()}, want {list(want)}"
+
+
+def _perspective_state(tex, eye, up, at=(0.5, 0.5, 0.5), fovy=40.0, size=128):
+    from raster import transform
+    from raster.state import DrawState, TextureState
+
+    return DrawState(eye_from_object=transform.look_at(eye, at, up),
+                     clip_from_eye=transform.perspective(fovy, 1.0, 0.5, 20.0), viewport=(0, 0, size, size),
+                     depth_test=True, cull_face="back", texture=TextureState(texture=tex, env_mode="replace"))
+
+
+def _blobs(mask):
+    from scipy import ndimage
+
+    labels, n = ndimage.label(mask)
+    sizes = ndimage.sum(mask, labels, range(1, n + 1))
+    centres = ndimage.center_of_mass(mask, labels, range(1, n + 1))
+    return [(c, s) for c, s in zip(centres, sizes) if s >= 4]
+
+
+@pytest.mark.parametrize("eye, up, pips", [
+    ((0.5, 0.5, 3.5), (0.0, 1.0, 0.0), 1),  # +z
+    ((3.5, 0.5, 0.5), (0.0, 1.0, 0.0), 4),  # +x
+    ((0.5, 3.5, 0.5), (0.0, 0.0, -1.0), 2),  # +y, the front (+z) at the bottom of the picture
+    ((0.5, 0.5, -2.5), (0.0, 1.0, 0.0), 6),  # -z
+    ((-2.5, 0.5, 0.5), (0.0, 1.0, 0.0), 3),  # -x
+])
+def test_die_on_a_cube(eye, up, pips):
+    """The course's exercise: raster.texmap.die_cube with die_texture, seen face-on from outside."""
+    from raster import texmap
+    from raster.texture import Texture
+
+    assert {p: n for p, n, _ in texmap.DIE_FACES}[pips] == tuple(int(np.sign(e - 0.5)) if abs(e - 0.5) > 1
+                                                                 else 0 for e in eye)
+    pos, tris, normals, uvs = texmap.die_cube()
+    tex = Texture(texmap.die_texture(64))
+    img = _draw(_perspective_state(tex, eye, up), pos, tris, uvs, 128, 128, clear=(0.2, 0.4, 0.9, 1.0))
+    rgb = img[..., :3].astype(int)
+    face = (np.abs(rgb - 255).max(-1) < 40)  # the white of the face
+    assert face.sum() > 2500, "the face does not fill the middle of the picture"
+    dark = rgb.max(-1) < 100
+    found = _blobs(dark)
+    assert len(found) == pips, f"{len(found)} dark blobs, want {pips}"
+    ys, xs = np.nonzero(face | dark)
+    cy, cx = ys.mean(), xs.mean()
+    if pips == 1:
+        (y, x), _ = found[0]
+        assert abs(y - cy) < 2 and abs(x - cx) < 2  # the single pip in the centre
+    if pips in (2, 3):
+        # One pip up and to the left, one down and to the right (rows from the top): the atlas cell
+        # reads unmirrored from outside; mirrored, the diagonal would run the other way.
+        corner = [(y - cy, x - cx) for (y, x), _ in found if abs(y - cy) > 5]
+        assert sorted(np.sign(c).tolist() for c in corner) == [[-1.0, -1.0], [1.0, 1.0]], corner
+
+
+def test_textured_sphere_has_no_seam_smear():
+    """raster.texmap.textured_sphere seen across its seam (s = 0 / 1 at +x): no texel from mid-texture there.
+
+    The texture's red runs from 0 at s = 0 to 255 at s = 1 (blue the other way), nearest filtering: near
+    the seam a pixel shows an end of the ramp.  A triangle spanning s ~ 1 back to 0 would smear the whole
+    ramp across the seam: the control, with the seam column's s set to 0, must show that.
+    """
+    from raster import texmap, transform
+    from raster.state import DrawState, TextureState
+    from raster.texture import Texture
+
+    w = 128
+    ramp = np.empty((32, w, 4), np.uint8)
+    ramp[..., 0] = np.rint((np.arange(w) + 0.5) / w * 255)[None, :]
+    ramp[..., 1] = 128
+    ramp[..., 2] = 255 - ramp[..., 0]
+    ramp[..., 3] = 255
+    tex = Texture(ramp, min_filter="nearest", mag_filter="nearest", mipmaps=False)
+    pos, tris, normals, uvs = texmap.textured_sphere(1.0, 32, 16)
+    state = DrawState(eye_from_object=transform.look_at((4.0, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+                      clip_from_eye=transform.perspective(40.0, 1.0, 1.0, 10.0), viewport=(0, 0, 128, 128),
+                      depth_test=True, texture=TextureState(texture=tex, env_mode="replace"))
+
+    def mid_texels(st):
+        img = _draw(state, pos, tris, st, 128, 128)
+        band = img[20:108, 60:68, :3].astype(int)  # rows away from the poles, 8 columns across the seam
+        drawn = band.max(-1) > 0
+        assert drawn.all()
+        return int(((band[..., 0] > 48) & (band[..., 0] < 207)).sum())
+
+    assert mid_texels(uvs) == 0
+    smeared = uvs.copy()
+    smeared[np.isclose(smeared[:, 0], 1.0), 0] = 0.0
+    assert mid_texels(smeared) > 100
