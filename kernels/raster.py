@@ -13,7 +13,8 @@ folds away, so a variant contains only the pieces its scene uses.
 """
 
 import numpy as np
-from numba import literally, njit, prange
+from numba import literally, njit, prange, types
+from numba.extending import overload
 
 from . import key as K
 from .depth import depth_pass
@@ -283,6 +284,31 @@ def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, mat
                     cblock[k] = pack(r + frag[k, 4], g + frag[k, 5], b + frag[k, 6], a)
 
 
+def _only_if(bit, fn):
+    """``fn`` called with the key when the literal key has ``bit``; otherwise nothing, not even typed.
+
+    Numba types and compiles every branch of a function, also those a literal
+    key makes dead, and compiles each callee once per key; a guard made by
+    ``overload`` decides at typing time, so a variant without texturing never
+    compiles the texture block (a third of a variant's compile time).
+    """
+    def guard(key, *args):
+        raise NotImplementedError("only callable from jitted code")
+
+    @overload(guard, jit_options=dict(error_model="numpy"), prefer_literal=True)
+    def _guard(key, *args):
+        if isinstance(key, types.Literal) and not (key.literal_value & bit):
+            def skip(key, *args):
+                return None
+            return skip
+
+        def run(key, *args):
+            fn(key, *args)
+        return run
+
+    return guard
+
+
 @njit(forceinline=True, error_model="numpy")
 def _pixel_offset(x, y):
     """Index inside a tile of pixel (x, y) relative to the tile's corner (kernels.layout)."""
@@ -339,6 +365,10 @@ def _gather_attributes(attrs, v0, v1, v2, off, out):
         out[0, c] = a
         out[1, c] = attrs[v1, off + c] - a
         out[2, c] = attrs[v2, off + c] - a
+
+
+_texture_stage = _only_if(K.TEXTURE, _texture_block)
+_phong_stage = _only_if(K.PHONG, _phong_block)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -467,11 +497,11 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                     if not _any(mask):
                         continue
                     if key & K.TEXTURE:
-                        _texture_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, tex, flat, side,
+                        _texture_stage(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, tex, flat, side,
                                        lights, material, model, cm, point, vcolor, lit, texels, levels, tparams,
                                        env_color, tex_alpha, frag, ts, tt)
                     elif key & K.PHONG:
-                        _phong_block(key, ctile, base, mask, w1, w2, attr_t, side, lights, material,
+                        _phong_stage(key, ctile, base, mask, w1, w2, attr_t, side, lights, material,
                                      model, cm, point, vcolor, lit)
                     else:
                         _color_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, flat)
