@@ -425,6 +425,17 @@ def test_textured_sphere_has_no_seam_smear():
     assert mid_texels(smeared) > 100
 
 
+def test_separate_specular_highlight_stays_white():
+    """GL_SEPARATE_SPECULAR_COLOR: the specular term is added after the (red and blue) texture, so the
+    highlight is white; with a single colour it is modulated by the texture and takes its hue."""
+    spec = CASES["separate_specular"][0]
+    sep = S.raster_image(spec, SIZE, SIZE)[..., :3].astype(int)
+    single = S.raster_image(variant(spec, separate_specular=False), SIZE, SIZE)[..., :3].astype(int)
+    k = np.unravel_index(np.argmax(sep.sum(-1)), sep.shape[:2])
+    assert sep[k].min() >= 235, f"separate specular highlight {sep[k].tolist()} is not white"
+    assert single[k].min() <= 120, f"single-colour highlight {single[k].tolist()} should take the texel's hue"
+
+
 # ---------------------------------------------------------------------------
 # Against softpipe: a statistical tolerance
 
