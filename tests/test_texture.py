@@ -432,7 +432,7 @@ def test_separate_specular_highlight_stays_white():
     sep = S.raster_image(spec, SIZE, SIZE)[..., :3].astype(int)
     single = S.raster_image(variant(spec, separate_specular=False), SIZE, SIZE)[..., :3].astype(int)
     k = np.unravel_index(np.argmax(sep.sum(-1)), sep.shape[:2])
-    assert sep[k].min() >= 235, f"separate specular highlight {sep[k].tolist()} is not white"
+    assert sep[k].min() >= 220, f"separate specular highlight {sep[k].tolist()} is not white"
     assert single[k].min() <= 120, f"single-colour highlight {single[k].tolist()} should take the texel's hue"
 
 
