@@ -79,10 +79,11 @@ def drawn(monkeypatch):
     """Replace pipeline.draw by a recorder; yields the list of recorded calls."""
     calls = []
 
-    def record(fb, state, positions, triangles, colors=None, normals=None):
+    def record(fb, state, positions, triangles, colors=None, normals=None, texcoords=None):
         calls.append(dict(state=state, positions=np.array(positions), triangles=np.array(triangles),
                           colors=None if colors is None else np.array(colors),
-                          normals=None if normals is None else np.array(normals)))
+                          normals=None if normals is None else np.array(normals),
+                          texcoords=None if texcoords is None else np.array(texcoords)))
 
     monkeypatch.setattr(pipeline, "draw", record)
     return calls
