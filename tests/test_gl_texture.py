@@ -259,8 +259,9 @@ CASES = {name: (scene, args, control) for name, scene, args, control in _cases()
 
 # Measured mismatches (see docs/gl.md): bilinear minification without mipmaps of a
 # high-frequency texture far away differs from llvmpipe (which softpipe matches exactly)
-# by up to 6 LSB on ~500 pixels: a texture-coordinate precision difference in the raster
-# kernel, amplified where many texels fall in one pixel.
+# by up to 6 LSB on ~500 pixels.  The raster kernel interpolates texture coordinates over
+# the snapped triangle (barycentrics from the fixed-point edge functions), llvmpipe over
+# the unsnapped one (tests/test_texture.py's SNAP_BUG): many texels per pixel amplify it.
 KNOWN = {"ground-linear": imagecmp.Tolerance(lsb=8, max_bad_pixels=0, shift=False)}
 
 
