@@ -18,6 +18,13 @@ TILE_SHIFT = 6  # log2(TILE); boxes are clamped to the framebuffer, never negati
 assert 1 << TILE_SHIFT == TILE
 
 
+@njit(forceinline=True, error_model="numpy")
+def _tiles_of(bbox, t):
+    """The range of tiles (tx0, ty0, tx1, ty1), inclusive, that triangle t's pixel box touches."""
+    return (bbox[t, 0] >> TILE_SHIFT, bbox[t, 1] >> TILE_SHIFT, bbox[t, 2] >> TILE_SHIFT,
+            bbox[t, 3] >> TILE_SHIFT)
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def _count(order, bbox, tiles_x, chunks, counts):
     n = order.shape[0]
@@ -26,11 +33,7 @@ def _count(order, bbox, tiles_x, chunks, counts):
         hi = n * (c + 1) // chunks
         row = counts[c]
         for m in range(lo, hi):
-            t = order[m]
-            tx0 = bbox[t, 0] >> TILE_SHIFT
-            ty0 = bbox[t, 1] >> TILE_SHIFT
-            tx1 = bbox[t, 2] >> TILE_SHIFT
-            ty1 = bbox[t, 3] >> TILE_SHIFT
+            tx0, ty0, tx1, ty1 = _tiles_of(bbox, order[m])
             for ty in range(ty0, ty1 + 1):
                 for tx in range(tx0, tx1 + 1):
                     row[ty * tiles_x + tx] += 1
@@ -45,10 +48,7 @@ def _write(order, bbox, tiles_x, chunks, offsets, tile_tris):
         at = offsets[c]
         for m in range(lo, hi):
             t = order[m]
-            tx0 = bbox[t, 0] >> TILE_SHIFT
-            ty0 = bbox[t, 1] >> TILE_SHIFT
-            tx1 = bbox[t, 2] >> TILE_SHIFT
-            ty1 = bbox[t, 3] >> TILE_SHIFT
+            tx0, ty0, tx1, ty1 = _tiles_of(bbox, t)
             for ty in range(ty0, ty1 + 1):
                 for tx in range(tx0, tx1 + 1):
                     k = ty * tiles_x + tx
