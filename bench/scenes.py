@@ -375,3 +375,90 @@ def textured_frame(GL, GLU, width, height, layers, prepared):
     GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
     GL.glTexCoordPointer(2, GL.GL_FLOAT, 0, uv)
     GL.glDrawElements(GL.GL_TRIANGLES, tris.size, GL.GL_UNSIGNED_INT, tris)
+
+
+# -- issue 4: lit torus with 1 or 8 lights, Gouraud or per-pixel Phong -------------------
+#
+# ``shading`` is "gouraud" (GL_SMOOTH) or "phong" (raster's GL_PHONG_RASTER).
+# Mesa has no per-pixel fixed-function lighting, so a "phong" frame on Mesa
+# falls back to GL_SMOOTH: llvmpipe's figure is its Gouraud frame, which is the
+# fair comparison (the cheapest thing Mesa's fixed-function pipeline draws for
+# the same scene), and the two images differ by design.
+
+LIGHT_COLORS = ((1.0, 1.0, 1.0), (1.0, 0.4, 0.4), (0.4, 1.0, 0.4), (0.4, 0.4, 1.0),
+                (1.0, 1.0, 0.4), (0.4, 1.0, 1.0), (1.0, 0.4, 1.0), (0.8, 0.8, 0.8))
+
+
+def _lights(GL, count, diffuse=(0.8, 0.6, 0.3, 1.0)):
+    """``count`` directional lights fixed in eye space, each with diffuse and specular, scaled to sum to about one."""
+    GL.glEnable(GL.GL_LIGHTING)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadIdentity()
+    scale = 1.0 / max(1.0, count / 2.0)
+    for i in range(count):
+        light = GL.GL_LIGHT0 + i
+        a = 2.0 * np.pi * i / max(count, 1)
+        GL.glEnable(light)
+        GL.glLightfv(light, GL.GL_POSITION, (float(0.4 + 0.6 * np.cos(a)), float(0.8 * np.sin(a) + 0.3), 1.0, 0.0))
+        r, g, b = (scale * v for v in LIGHT_COLORS[i])
+        GL.glLightfv(light, GL.GL_DIFFUSE, (r, g, b, 1.0))
+        GL.glLightfv(light, GL.GL_SPECULAR, (r, g, b, 1.0))
+    for i in range(count, 8):
+        GL.glDisable(GL.GL_LIGHT0 + i)
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_AMBIENT, (0.2, 0.15, 0.1, 1.0))
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_DIFFUSE, diffuse)
+    GL.glMaterialfv(GL.GL_FRONT_AND_BACK, GL.GL_SPECULAR, (0.5, 0.5, 0.5, 1.0))
+    GL.glMaterialf(GL.GL_FRONT_AND_BACK, GL.GL_SHININESS, 32.0)
+
+
+def shade_model(GL, shading):
+    """GL_SMOOTH, or GL_PHONG_RASTER where the GL has it (raster.gl); Mesa draws GL_SMOOTH for "phong"."""
+    if shading == "phong":
+        return getattr(GL, "GL_PHONG_RASTER", GL.GL_SMOOTH)
+    if shading == "gouraud":
+        return GL.GL_SMOOTH
+    raise ValueError(f"shading must be gouraud or phong, got {shading!r}")
+
+
+def lights_mesh_setup(GL, GLU, width, height, triangles, lights, shading):
+    return lit_mesh_setup(GL, GLU, width, height, triangles)
+
+
+def lights_mesh_frame(GL, GLU, width, height, triangles, lights, shading, prepared):
+    pos, tris, normals = prepared
+    eye_from_world, clip_from_eye = matrices(width, height)
+    GL.glViewport(0, 0, width, height)
+    GL.glClearColor(*CLEAR)
+    GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+    GL.glEnable(GL.GL_DEPTH_TEST)
+    GL.glShadeModel(shade_model(GL, shading))
+    _lights(GL, lights)
+    GL.glMatrixMode(GL.GL_PROJECTION)
+    GL.glLoadMatrixd(clip_from_eye.T)
+    GL.glMatrixMode(GL.GL_MODELVIEW)
+    GL.glLoadMatrixd(eye_from_world.T)
+    GL.glEnableClientState(GL.GL_VERTEX_ARRAY)
+    GL.glEnableClientState(GL.GL_NORMAL_ARRAY)
+    GL.glVertexPointer(3, GL.GL_FLOAT, 0, pos)
+    GL.glNormalPointer(GL.GL_FLOAT, 0, normals)
+    GL.glDrawElements(GL.GL_TRIANGLES, tris.size, GL.GL_UNSIGNED_INT, tris)
+
+
+# -- issue 5: the textured overdraw plane for each minification filter ---------------------
+#
+# ``min_filter`` is a GL constant's name ("GL_NEAREST" ... "GL_LINEAR_MIPMAP_LINEAR"),
+# looked up on each side's GL module, so the arguments pickle.
+
+MIN_FILTERS = ("GL_NEAREST", "GL_LINEAR", "GL_NEAREST_MIPMAP_NEAREST", "GL_LINEAR_MIPMAP_NEAREST",
+               "GL_NEAREST_MIPMAP_LINEAR", "GL_LINEAR_MIPMAP_LINEAR")
+
+
+def filtered_setup(GL, GLU, width, height, layers, min_filter):
+    prepared = textured_setup(GL, GLU, width, height, layers)
+    GL.glBindTexture(GL.GL_TEXTURE_2D, prepared[0])
+    GL.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, getattr(GL, min_filter))
+    return prepared
+
+
+def filtered_frame(GL, GLU, width, height, layers, min_filter, prepared):
+    textured_frame(GL, GLU, width, height, layers, prepared)
