@@ -415,6 +415,9 @@ class Texture:
         self._float = bool(float_texels)
         self._levels: dict[int, np.ndarray] = {}
         self._packed_texels = None  # (texels, levels) for the current levels, or None
+        # Whether the image has an alpha channel: GL's RGB and luminance textures leave the fragment's
+        # alpha alone under GL_REPLACE and GL_DECAL (the raster.gl front end sets it per glTexImage2D).
+        self.has_alpha = True
         self.min_filter = min_filter
         self.mag_filter = mag_filter
         self.wrap_s = wrap_s
@@ -433,6 +436,7 @@ class Texture:
             raise ValueError(f"min_filter {min_filter!r} needs mipmaps: pass mipmaps=True, or a min_filter "
                              "of 'nearest' or 'linear'")
         a = _as_image(image, "image")[::-1]  # top-down in, GL's bottom-up rows inside
+        self.has_alpha = a.ndim == 3 and a.shape[2] in (2, 4)
         base = self.base_level
         if mipmaps == "glu":
             chain = [_to_rgba(lv, self._float) for lv in glu_build_mipmaps(a)]
