@@ -310,6 +310,33 @@ def _only_if(bit, fn):
 
 
 @njit(forceinline=True, error_model="numpy")
+def _bary_planes(pos_window, v0, v1, v2, a1, b1, c1, a2, b2, c2, ia):
+    """Planes of lambda_1 and lambda_2 over integer pixel coordinates, through the unsnapped vertices.
+
+    Coverage uses the snapped vertices; attributes follow the unsnapped ones,
+    as llvmpipe's do: snapping moves a vertex by up to 1/512 pixel, which a
+    texture with many texels per pixel turns into visible texel shifts.  A
+    sliver that snapping widened keeps the planes of its snapped edges
+    (lambda_i = E_i / area), whose conditioning is known.
+    """
+    x0 = pos_window[v0, 0] - 0.5  # pixel centres at half-integers: shift so integer (x, y) is a centre
+    y0 = pos_window[v0, 1] - 0.5
+    dx1 = pos_window[v1, 0] - 0.5 - x0
+    dy1 = pos_window[v1, 1] - 0.5 - y0
+    dx2 = pos_window[v2, 0] - 0.5 - x0
+    dy2 = pos_window[v2, 1] - 0.5 - y0
+    fa = dx1 * dy2 - dx2 * dy1
+    if not abs(fa) * 65536.0 * ia >= 0.5:  # the unsnapped area against the snapped one (ia = 1 / area)
+        return a1 * ia, b1 * ia, c1 * ia, a2 * ia, b2 * ia, c2 * ia
+    inv = 1.0 / fa
+    la1 = dy2 * inv
+    lb1 = -dx2 * inv
+    la2 = -dy1 * inv
+    lb2 = dx1 * inv
+    return la1, lb1, -(la1 * x0 + lb1 * y0), la2, lb2, -(la2 * x0 + lb2 * y0)
+
+
+@njit(forceinline=True, error_model="numpy")
 def _pixel_offset(x, y):
     """Index inside a tile of pixel (x, y) relative to the tile's corner (kernels.layout)."""
     return ((y >> 3) * BLOCKS_PER_TILE + (x >> 3)) * BLOCK_PIXELS + (y & 7) * BLOCK + (x & 7)
@@ -317,7 +344,7 @@ def _pixel_offset(x, y):
 
 @njit(cache=True, error_model="numpy")
 def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
-                    za, zb, zc, inv_area, q0, dq1, dq2, q1, q2, attr, flat,
+                    za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
                     side, lights, material, model, cm, point, color, lit):
     """A triangle whose box is a few pixels: visit just those pixels, one by one.
 
@@ -344,8 +371,8 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
             v1 = np.float32(0.0)
             v2 = np.float32(0.0)
             if key & (K.INTERP_COLOR | K.PHONG):
-                v1 = np.float32(e1 * inv_area)
-                v2 = np.float32(e2 * inv_area)
+                v1 = np.float32(la1 * px + lb1 * py + lc1)
+                v2 = np.float32(la2 * px + lb2 * py + lc2)
                 if key & K.PERSPECTIVE:
                     v1, v2 = _perspective(v1, v2, q0, dq1, dq2, q1, q2)
             if key & K.PHONG:
@@ -437,9 +464,17 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             dq2 = q2 - q0
             flat = flat_color[t]
             # (A textured triangle needs whole quads for its level of detail: it takes the block path.)
+            la1 = 0.0
+            lb1 = 0.0
+            lc1 = 0.0
+            la2 = 0.0
+            lb2 = 0.0
+            lc2 = 0.0
+            if key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE):
+                la1, lb1, lc1, la2, lb2, lc2 = _bary_planes(pos_window, v0, v1, v2, a1, b1, c1, a2, b2, c2, ia)
             if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
                 _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
-                                za, zb, zc, ia, q0, dq1, dq2, q1, q2, attr_t, flat,
+                                za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
                                 side, lights, material, model, cm, point, vcolor, lit)
                 continue
             # An edge's largest and smallest values over a block are at the corners its gradient
@@ -458,10 +493,10 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             pe[PE_B + 2] = b2
             pf[PF_Z + 1] = za
             pf[PF_Z + 2] = zb
-            pf[PF_L1 + 1] = a1 * ia
-            pf[PF_L1 + 2] = b1 * ia
-            pf[PF_L2 + 1] = a2 * ia
-            pf[PF_L2 + 2] = b2 * ia
+            pf[PF_L1 + 1] = la1
+            pf[PF_L1 + 2] = lb1
+            pf[PF_L2 + 1] = la2
+            pf[PF_L2 + 2] = lb2
             pf[PF_Q] = q0
             pf[PF_Q + 1] = dq1
             pf[PF_Q + 2] = dq2
@@ -491,8 +526,8 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                     pe[PE_LO_Y] = lo_y
                     pe[PE_HI_Y] = hi_y
                     pf[PF_Z] = za * px + zb * py + zc
-                    pf[PF_L1] = e1 * ia
-                    pf[PF_L2] = e2 * ia
+                    pf[PF_L1] = la1 * px + lb1 * py + lc1
+                    pf[PF_L2] = la2 * px + lb2 * py + lc2
                     _cover_block(key, not full, dtile[base:base + BLOCK_PIXELS], pe, pf, mask, w1, w2)
                     if not _any(mask):
                         continue

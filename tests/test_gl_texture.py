@@ -262,7 +262,9 @@ CASES = {name: (scene, args, control) for name, scene, args, control in _cases()
 # by up to 6 LSB on ~500 pixels.  The raster kernel interpolates texture coordinates over
 # the snapped triangle (barycentrics from the fixed-point edge functions), llvmpipe over
 # the unsnapped one (tests/test_texture.py's SNAP_BUG): many texels per pixel amplify it.
-KNOWN = {"ground-linear": imagecmp.Tolerance(lsb=8, max_bad_pixels=0, shift=False)}
+# Cases that would need a looser tolerance than the measured one: none since attributes follow the
+# unsnapped vertices (the ground plane with GL_LINEAR minification was up to 6 LSB off before).
+KNOWN: dict = {}
 
 
 @pytest.mark.mesa
@@ -281,8 +283,9 @@ def test_matches_mesa(name):
 
 
 @pytest.mark.mesa
-@pytest.mark.xfail(strict=True, reason="bilinear minification without mipmaps: up to 6 LSB from llvmpipe")
 def test_ground_linear_within_default():
+    # Bilinear minification without mipmaps over many texels per pixel: the case that showed attributes
+    # interpolated over snapped vertices (up to 6 LSB from llvmpipe); now within the default tolerance.
     imagecmp.mesa_or_skip()
     expected = mesa_image(S.ground, ("GL_LINEAR",))
     actual, _ = render_raster(S.ground, ("GL_LINEAR",))

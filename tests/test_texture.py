@@ -202,7 +202,8 @@ TEX = imagecmp.Tolerance(lsb=1, max_bad_pixels=6, shift=True, max_unexplained=6)
 SNAP_BUG = ("raster interpolates texture coordinates over the snapped triangle (barycentrics from the "
             "fixed-point edge functions); llvmpipe over the unsnapped one: up to 0.3 texel off where a pixel "
             "spans tens of texels without mipmaps")
-XFAIL = {"ground_nearest": SNAP_BUG, "ground_linear": SNAP_BUG}
+# Fixed: attributes now follow the unsnapped vertices (kernels/raster._bary_planes); SNAP_BUG says what was wrong.
+XFAIL: dict = {}
 
 
 def _params():
