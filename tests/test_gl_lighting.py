@@ -37,7 +37,6 @@ import pytest  # noqa: E402
 import gl_lighting_scenes as S  # noqa: E402
 import imagecmp  # noqa: E402
 import raster.gl as gl  # noqa: E402
-from raster import pipeline  # noqa: E402
 
 W, H = 200, 160
 
@@ -68,25 +67,7 @@ def mesa_image(scene, args=(), w=W, h=H, driver="llvmpipe"):
 # (1) State and errors
 
 
-@pytest.fixture
-def ctx():
-    with gl.Context(8, 6) as c:
-        yield c
-
-
-@pytest.fixture
-def drawn(monkeypatch):
-    """Replace pipeline.draw by a recorder; yields the list of recorded calls."""
-    calls = []
-
-    def record(fb, state, positions, triangles, colors=None, normals=None, texcoords=None):
-        calls.append(dict(state=state, positions=np.array(positions), triangles=np.array(triangles),
-                          colors=None if colors is None else np.array(colors),
-                          normals=None if normals is None else np.array(normals),
-                          texcoords=None if texcoords is None else np.array(texcoords)))
-
-    monkeypatch.setattr(pipeline, "draw", record)
-    return calls
+# The ``ctx`` and ``drawn`` fixtures are in tests/conftest.py.
 
 
 def _triangle(normals=None):

@@ -47,10 +47,7 @@ def mesa_image(scene, args=(), w=W, h=H, driver="llvmpipe"):
 # (1) State and errors
 
 
-@pytest.fixture
-def ctx():
-    with gl.Context(8, 6) as c:
-        yield c
+# The ``ctx`` and ``drawn`` fixtures are in tests/conftest.py.
 
 
 def _error(call):
