@@ -9,12 +9,12 @@ from .framebuffer import Framebuffer
 from .scene import Camera, Frame, Light, Material, Mesh, Scene, load, render
 from .state import DrawState
 from .texture import Texture
-from . import texmap
+from . import models, texmap
 from .transform import (frustum, look_at, normal_matrix, oblique, ortho, perspective, rotate, scale,
                         translate, view_from_vrp, viewport)
 
 __all__ = [
-    "Camera", "DrawState", "Frame", "Framebuffer", "Light", "Material", "Mesh", "Texture", "texmap", "Scene", "frustum", "load", "look_at",
+    "Camera", "DrawState", "Frame", "Framebuffer", "Light", "Material", "Mesh", "Texture", "models", "texmap", "Scene", "frustum", "load", "look_at",
     "normal_matrix", "oblique", "ortho", "perspective", "render", "rotate", "scale", "translate",
     "view_from_vrp", "viewport",
 ]

@@ -24,7 +24,8 @@ def main(argv=None) -> int:
     demo.add_argument("-o", "--output", default="demo.png")
     demo.add_argument("--size", type=_size, default=(960, 640))
     demo.add_argument("--shading", choices=["smooth", "flat", "phong"], default="phong")
-    rend = sub.add_parser("render", help="render a mesh file (anything trimesh loads) with an automatic camera")
+    rend = sub.add_parser("render", help="render a model file (OBJ with MTL, PLY, STL, glTF/GLB: anything trimesh "
+                                         "loads) with its own camera, or one that frames it")
     rend.add_argument("model")
     rend.add_argument("-o", "--output", default="render.png")
     rend.add_argument("--size", type=_size, default=(1024, 768))
@@ -42,16 +43,11 @@ def main(argv=None) -> int:
         scene, camera = demo_scene(), demo_camera(w / h)
     else:
         try:
-            scene = raster.Scene(raster.load(args.model))
-        except (OSError, ValueError) as exc:
+            scene = raster.load(args.model)  # its camera and lights, or a framing camera and default lights
+        except (ValueError, TypeError) as exc:
             print(f"raster: cannot load {args.model}: {exc}", file=sys.stderr)
             return 2
-        camera = raster.Camera.framing(scene.bounds(), aspect=w / h)
-        # A model file brings no lights: a key light over the viewer's shoulder, fixed to the camera.
-        scene.lights = [raster.Light(position=(0.6, 0.8, 1.0, 0.0), space="eye"),
-                        raster.Light(position=(-1.0, 0.2, 0.3, 0.0), diffuse=(0.3, 0.3, 0.35), specular=(0, 0, 0),
-                                     space="eye")]
-        scene.lit = True
+        camera = scene.camera(w / h)
     frame = raster.render(scene, camera, w, h, cull=getattr(args, "cull", None), shading=args.shading,
                           background=(0.12, 0.12, 0.14, 1.0))
     frame.save(args.output)

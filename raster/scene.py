@@ -8,7 +8,6 @@ Images come back top-down (row 0 is the top), as image libraries expect.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
@@ -217,15 +216,10 @@ class Mesh:
 
     @classmethod
     def from_trimesh(cls, mesh, transform=None) -> "Mesh":
-        """A Mesh from a ``trimesh.Trimesh``, with its vertex colours if it has them."""
-        colors = None
-        visual = getattr(mesh, "visual", None)
-        if visual is not None and getattr(visual, "kind", None) in ("vertex", "face"):
-            vc = np.asarray(visual.vertex_colors)
-            if vc.shape == (len(mesh.vertices), 4):
-                colors = vc.astype(np.uint8)
-        return cls(np.asarray(mesh.vertices), np.asarray(mesh.faces), colors=colors, transform=transform,
-                   normals=np.asarray(mesh.vertex_normals))
+        """A Mesh from a ``trimesh.Trimesh``: its colours, UVs, texture and material (``raster.models``)."""
+        from .models import mesh_from_trimesh
+
+        return mesh_from_trimesh(mesh, transform)
 
     def bounds(self) -> np.ndarray:
         """(2, 3) world-space axis-aligned box of the mesh."""
@@ -240,22 +234,15 @@ class Mesh:
         return f"Mesh({len(self.positions)} vertices, {len(self.indices)} triangles)"
 
 
-def load(path) -> list[Mesh]:
-    """Every mesh in a file trimesh can load, with the scene graph's transforms applied."""
-    import trimesh
+def load(source):
+    """A ``raster.models.Model`` (a Scene, iterable over its meshes) from a path trimesh reads or a trimesh object.
 
-    loaded = trimesh.load(str(Path(path)), force=None)
-    if isinstance(loaded, trimesh.Scene):
-        meshes = []
-        for node in loaded.graph.nodes_geometry:
-            world_from_node, name = loaded.graph[node]
-            geom = loaded.geometry[name]
-            if isinstance(geom, trimesh.Trimesh) and len(geom.faces):
-                meshes.append(Mesh.from_trimesh(geom, transform=world_from_node))
-        return meshes
-    if isinstance(loaded, trimesh.Trimesh):
-        return [Mesh.from_trimesh(loaded)]
-    raise ValueError(f"path {path!s} holds no triangle mesh (trimesh gave {type(loaded).__name__})")
+    The scene graph's transforms, colours, materials, textures and the file's
+    camera and lights come along; see ``raster.models.load_model``.
+    """
+    from .models import load_model
+
+    return load_model(source)
 
 
 @dataclass
@@ -352,7 +339,12 @@ def _as_scene(scene) -> Scene:
         return Scene([scene])
     if isinstance(scene, (list, tuple)):
         return Scene(scene)
-    raise TypeError(f"scene must be a raster.Scene, a Mesh or a list of them, got {type(scene).__name__}")
+    from . import models
+
+    if models.is_source(scene):
+        return models.load_model(scene)
+    raise TypeError(f"scene must be a raster.Scene, a Mesh, a list of them, a model path or a trimesh object, "
+                    f"got {type(scene).__name__}")
 
 
 def _choice(name: str, value, allowed):
@@ -381,8 +373,8 @@ def _lighting(scene: Scene, camera: Camera, mesh: Mesh, shading: str, local_view
     )
 
 
-def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0.0, 0.0, 1.0),
-           depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
+def render(scene, camera: Camera | None = None, width: int = 640, height: int = 480, *,
+           background=(0.0, 0.0, 0.0, 1.0), depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
            front_face: str = "ccw", shading: str = "smooth", local_viewer: bool = False,
            two_side: bool = False, separate_specular: bool = False, texture_env: str = "modulate") -> Frame:
     """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
@@ -391,12 +383,19 @@ def render(scene, camera: Camera, width: int, height: int, *, background=(0.0, 0
     "smooth" (Gouraud: lit per vertex, interpolated), "flat" (each triangle
     the colour of its last vertex) or "phong" (lit per pixel with the
     interpolated normal).  ``local_viewer``, ``two_side`` and
-    ``separate_specular`` are GL's light-model settings.
+    ``separate_specular`` are GL's light-model settings.  ``scene`` may also
+    be a model path or a trimesh mesh or scene (``raster.models``); with
+    ``camera`` None, a model's own camera is used, else the scene is framed.
     """
     scene = _as_scene(scene)
+    fb = Framebuffer(width, height)
+    if camera is None:
+        from .models import Model
+
+        aspect = fb.width / fb.height
+        camera = scene.camera(aspect) if isinstance(scene, Model) else Camera.framing(scene.bounds(), aspect=aspect)
     if not isinstance(camera, Camera):
         raise TypeError(f"camera must be a raster.Camera, got {type(camera).__name__}")
-    fb = Framebuffer(width, height)
     bg = np.asarray(background, dtype=np.float64)
     if bg.shape not in ((3,), (4,)) or not np.all(np.isfinite(bg)):
         raise ValueError(f"background must be 3 or 4 finite floats, got {background!r}")

@@ -133,7 +133,7 @@ def test_render_option_validation():
     with pytest.raises(TypeError, match="camera"):
         raster.render(_quad(), np.eye(4), 4, 4)
     with pytest.raises(TypeError, match="scene"):
-        raster.render("mesh", _ortho_camera(), 4, 4)
+        raster.render(42, _ortho_camera(), 4, 4)
 
 
 def test_from_trimesh_and_load(tmp_path):
@@ -147,7 +147,7 @@ def test_from_trimesh_and_load(tmp_path):
     tm.export(path)
     meshes = raster.load(path)
     cam = raster.Camera.framing(raster.Scene(meshes).bounds())
-    f = raster.render(meshes, cam, 32, 32, cull="back")
+    f = raster.render(raster.Scene(meshes), cam, 32, 32, cull="back")  # the meshes alone: unlit
     assert f.color[16, 16, 1] == 255 and f.color[16, 16, 0] == 0
 
 
