@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import lighting as lowering
+from . import outputs as _outputs
 from . import transform
 from .framebuffer import Framebuffer
 from .pipeline import draw
@@ -310,12 +311,34 @@ class Scene:
         return np.stack([b[:, 0].min(axis=0), b[:, 1].max(axis=0)])
 
 
-@dataclass
+@dataclass(repr=False)
 class Frame:
-    """A rendered image: ``color`` (H, W, 4) uint8 and ``depth`` (H, W) float32, top-down."""
+    """A rendered image: ``color`` (H, W, 4) uint8 and ``depth`` (H, W) float32, top-down.
+
+    ``linear_depth``, ``normal``, ``object_id`` and ``triangle_id`` are there
+    when ``render(..., outputs=...)`` asked for them (``raster.outputs``);
+    ``camera`` is the camera it was rendered with.
+    """
 
     color: np.ndarray
     depth: np.ndarray
+    linear_depth: np.ndarray | None = None
+    normal: np.ndarray | None = None
+    object_id: np.ndarray | None = None
+    triangle_id: np.ndarray | None = None
+    camera: "Camera | None" = None
+
+    def __repr__(self) -> str:
+        extra = [n for n in _outputs.OUTPUTS[1:] if getattr(self, n) is not None]
+        return f"Frame({self.width}x{self.height}{', ' if extra else ''}{', '.join(extra)})"
+
+    def _repr_png_(self) -> bytes:
+        """The colour image as PNG bytes: a Frame shows itself in Jupyter."""
+        return _outputs.png_bytes(self.color)
+
+    def save_outputs(self, directory, linear_depth_range=None) -> dict:
+        """Every array as NPY and 16-bit PNG in ``directory``, described in outputs.json (``raster.outputs``)."""
+        return _outputs.save_outputs(self, directory, linear_depth_range)
 
     @property
     def width(self) -> int:
@@ -376,7 +399,8 @@ def _lighting(scene: Scene, camera: Camera, mesh: Mesh, shading: str, local_view
 def render(scene, camera: Camera | None = None, width: int = 640, height: int = 480, *,
            background=(0.0, 0.0, 0.0, 1.0), depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
            front_face: str = "ccw", shading: str = "smooth", local_viewer: bool = False,
-           two_side: bool = False, separate_specular: bool = False, texture_env: str = "modulate") -> Frame:
+           two_side: bool = False, separate_specular: bool = False, texture_env: str = "modulate",
+           outputs=()) -> Frame:
     """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
 
     ``cull`` is None, "back", "front" or "front_and_back"; ``shading`` is
@@ -386,7 +410,11 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
     ``separate_specular`` are GL's light-model settings.  ``scene`` may also
     be a model path or a trimesh mesh or scene (``raster.models``); with
     ``camera`` None, a model's own camera is used, else the scene is framed.
+    ``outputs`` names the arrays wanted beside colour and depth
+    ("linear_depth", "normal", "object_id", "triangle_id"; see
+    ``raster.outputs``): none by default.
     """
+    wanted = _outputs.requested(outputs)
     scene = _as_scene(scene)
     fb = Framebuffer(width, height)
     if camera is None:
@@ -418,4 +446,7 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
         normals = mesh.vertex_normals() if base.lighting is not None else None
         base.texture = None if mesh.texture is None else TextureState(mesh.texture, env_mode=texture_env)
         draw(fb, base, mesh.positions, mesh.indices, mesh.colors, normals, mesh.uvs)
-    return Frame(fb.read_color(), fb.read_depth())
+    frame = Frame(fb.read_color(), fb.read_depth(), camera=camera)
+    if wanted:
+        _outputs.fill(frame, wanted, scene.meshes, base, camera.view, shading)
+    return frame
