@@ -14,7 +14,8 @@ it for users):
   colour the ambient and diffuse reflectance (GL's colour material).
 - ``SimpleMaterial`` (OBJ/MTL): Kd, Ka, Ks as diffuse, ambient, specular;
   Ns as shininess, clamped to GL's 128; ``image`` as the texture.
-- ``PBRMaterial`` (glTF metallic-roughness): see ``pbr_material``.
+- ``PBRMaterial`` (glTF metallic-roughness): see ``pbr_material``.  A
+  glTF COLOR_0 times the base colour becomes a vertex colour (colour material).
 - Textures are modulated (GL_MODULATE) by the lit colour.  trimesh's UVs
   have v = 0 at the bottom of the image, which is GL's t, and images are
   top-down as ``raster.Texture`` takes them: neither is flipped.
@@ -209,11 +210,12 @@ def mesh_from_trimesh(mesh, transform=None, textures: dict | None = None) -> Mes
         colors = np.repeat(np.asarray(visual.face_colors, dtype=np.uint8), 3, axis=0)
         faces = np.arange(len(corner), dtype=np.int64).reshape(-1, 3)
     elif kind == "texture" or getattr(visual, "material", None) is not None:
-        material, image = _material(visual.material)
+        material, image, base = _material(visual.material)
         uv = getattr(visual, "uv", None)
         if image is not None and uv is not None and len(uv) == len(positions):
             uvs = np.asarray(uv, dtype=np.float64)
             texture = _texture(image, textures if textures is not None else {})
+        colors = _color_attribute(visual, len(positions), base)
     return Mesh(positions, faces, colors=colors, transform=transform, normals=normals, material=material,
                 uvs=uvs, texture=texture)
 
@@ -228,17 +230,37 @@ def _texture(image, cache: dict) -> Texture:
     return cache[key]
 
 
-def _material(mat) -> tuple[Material, object]:
-    """(``Material``, PIL image or None) of any trimesh material."""
+def _color_attribute(visual, n: int, base) -> np.ndarray | None:
+    """glTF's COLOR_0 on a material'd mesh (trimesh's ``vertex_attributes["color"]``) times the base colour.
+
+    glTF multiplies the base colour by COLOR_0; under GL's colour material
+    that product becomes the ambient and diffuse reflectance.
+    """
+    attrs = getattr(visual, "vertex_attributes", None)
+    c = None if attrs is None else attrs.get("color")
+    if c is None:
+        return None
+    c = np.asarray(c)
+    if c.ndim != 2 or len(c) != n or c.shape[1] not in (3, 4):
+        raise ValueError(f"the vertex colour attribute must have shape ({n}, 3) or ({n}, 4), got {c.shape}")
+    c = c / 255.0 if c.dtype.kind in "ui" else c.astype(np.float64)
+    if c.shape[1] == 3:
+        c = np.concatenate([c, np.ones((n, 1))], axis=1)
+    return np.clip(c * np.asarray(base), 0.0, 1.0)
+
+
+def _material(mat) -> tuple[Material, object, tuple]:
+    """(``Material``, PIL image or None, base colour RGBA) of any trimesh material."""
     from trimesh.visual.material import MultiMaterial, PBRMaterial, SimpleMaterial
 
     if isinstance(mat, MultiMaterial) and len(mat.materials):
         mat = mat.materials[0]
     if isinstance(mat, PBRMaterial):
-        return pbr_material(mat), mat.baseColorTexture
+        base = _unit(mat.baseColorFactor) if mat.baseColorFactor is not None else (1.0, 1.0, 1.0, 1.0)
+        return pbr_material(mat), mat.baseColorTexture, base
     if isinstance(mat, SimpleMaterial):
-        return simple_material(mat), mat.image
-    return Material(), None
+        return simple_material(mat), mat.image, _unit(mat.diffuse)
+    return Material(), None, (1.0, 1.0, 1.0, 1.0)
 
 
 def _unit(rgba) -> tuple:

@@ -236,6 +236,27 @@ def test_glb_camera_is_used(tmp_path):
     assert ((f.color[..., 3] > 0) == (ref.color[..., 3] > 0)).all()
 
 
+def test_glb_vertex_colours_multiply_the_base_colour(tmp_path):
+    ball = trimesh.creation.icosphere(2, 0.8)
+    base = (255, 128, 64, 255)
+    ball.visual = TextureVisuals(material=PBRMaterial(baseColorFactor=base, metallicFactor=0.0, roughnessFactor=1.0))
+    color_0 = np.concatenate([np.round((ball.vertices / 0.8 + 1) * 127.5), np.full((len(ball.vertices), 1), 255)],
+                             axis=1).astype(np.uint8)
+    ball.visual.vertex_attributes["color"] = color_0
+    path = tmp_path / "colours.glb"
+    trimesh.Scene(ball).export(path)
+    cam = _camera()
+    got = raster.render(path, cam, W, H)
+    product = color_0 / 255.0 * np.array(base) / 255.0
+    material = raster.Material(specular=(0.04,) * 3, shininess=0)  # ambient and diffuse: the colours
+    hand = raster.Mesh(_f32(ball.vertices), ball.faces, colors=product, normals=_f32(ball.vertex_normals),
+                       material=material)
+    _assert_same(got, raster.render(raster.Scene([hand], lights=_default_lights()), cam, W, H), what="COLOR_0")
+    alone = raster.Mesh(_f32(ball.vertices), ball.faces, colors=color_0, normals=_f32(ball.vertex_normals),
+                        material=material)
+    assert _differs(got, raster.render(raster.Scene([alone], lights=_default_lights()), cam, W, H))
+
+
 # ---------------------------------------------------------------------------
 # glTF punctual lights
 
