@@ -33,6 +33,7 @@ GROUPS = {
     "textured": "Textured, lit, trilinear",
     "draws": "Many small draws through raster.gl",
     "large": "Large mesh",
+    "models": "Real models (trimesh files to raster.models.Model)",
     "specialised": "Specialised against generic kernel",
     "compile": "Compile time (fresh process)",
     "memory": "Peak memory (resident set, fresh process)",
