@@ -33,21 +33,21 @@ def glb(tmp_path_factory):
     return path
 
 
+def _time_load(benchmark, source, name: str, note: str) -> None:
+    """Time ``raster.load(source)`` and record it under ``name`` (with the triangle count)."""
+    triangles = sum(len(m.indices) for m in raster.load(source))
+    benchmark.pedantic(raster.load, args=(source,), rounds=report.rounds(5), iterations=1)
+    report.record("models", name.format(triangles=triangles), benchmark.stats.stats.median, note=note)
+
+
 def test_load_glb(benchmark, glb):
-    model = raster.load(glb)
-    triangles = sum(len(m.indices) for m in model)
-    benchmark.pedantic(raster.load, args=(glb,), rounds=report.rounds(5), iterations=1)
-    report.record("models", f"raster.load of a textured GLB, {triangles:,} triangles in 2 nodes",
-                  benchmark.stats.stats.median, note="trimesh's parser and the conversion")
+    _time_load(benchmark, glb, "raster.load of a textured GLB, {triangles:,} triangles in 2 nodes",
+               "trimesh's parser and the conversion")
 
 
 def test_convert_trimesh_scene(benchmark, glb):
-    scene = trimesh.load(glb)
-    model = raster.load(scene)
-    triangles = sum(len(m.indices) for m in model)
-    benchmark.pedantic(raster.load, args=(scene,), rounds=report.rounds(5), iterations=1)
-    report.record("models", f"conversion alone (trimesh.Scene to Model), {triangles:,} triangles",
-                  benchmark.stats.stats.median, note="raster.models on an already parsed scene")
+    _time_load(benchmark, trimesh.load(glb), "conversion alone (trimesh.Scene to Model), {triangles:,} triangles",
+               "raster.models on an already parsed scene")
 
 
 def test_render_glb(benchmark, glb):
