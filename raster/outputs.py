@@ -27,14 +27,14 @@ coverage and the same depth values bit for bit (tests/test_outputs.py checks
 it).  A clipped triangle's pieces keep its provoking vertex
 (``pipeline.clip_stage``), so they keep its id.
 
-The attributes are then recovered in NumPy from the triangle under each
-pixel: the pixel centre's ray meets the triangle's plane where its
-homogeneous barycentrics are ``b ~ [V0 V1 V2]^-1 s`` (V_i the vertices'
-clip-space (x, y, w), s the pixel's (x_ndc, y_ndc, 1); Olano and Greer's 2D
-homogeneous rasterization), which are the perspective-correct barycentrics
-the kernel interpolates with, valid for any projection matrix and for
-vertices behind the eye.  Eye position and normals are interpolated with
-them in float64.  That linear depth is exact to float32 storage; inverting
+The attributes are then recovered from the triangle under each pixel
+(``kernels/outputs.py``, one parallel pass over the pixels): the pixel
+centre's ray meets the triangle's plane where its homogeneous barycentrics
+are ``b ~ [V0 V1 V2]^-1 s`` (V_i the vertices' clip-space (x, y, w), s the
+pixel's (x_ndc, y_ndc, 1); Olano and Greer's 2D homogeneous rasterization),
+the perspective-correct barycentrics the raster kernel interpolates with,
+valid for any projection matrix and for vertices behind the eye.  Eye
+position and normals are interpolated with them in float64.  That linear depth is exact to float32 storage; inverting
 the float32 window depth (``linear_depth_from_window``) loses precision far
 from the near plane (figures in docs/outputs.md).
 """
@@ -42,13 +42,14 @@ from the near plane (figures in docs/outputs.md).
 from __future__ import annotations
 
 import dataclasses
-import io
 import json
 import struct
 import zlib
 from pathlib import Path
 
 import numpy as np
+
+from kernels.outputs import pixel_attributes
 
 from .framebuffer import Framebuffer
 from .pipeline import draw
@@ -81,15 +82,13 @@ def requested(outputs) -> tuple[str, ...]:
 
 def encode_ids(ids: np.ndarray) -> np.ndarray:
     """(M,) ids in [0, 2**32) as (M, 4) float32 colours that RGBA8 packing turns back into their bytes."""
-    ids = np.asarray(ids, dtype=np.uint64)
-    shifts = np.array([0, 8, 16, 24], dtype=np.uint64)
-    return (((ids[:, None] >> shifts) & np.uint64(255)).astype(np.float32) / np.float32(255.0))
+    rgba = np.ascontiguousarray(ids, dtype="<u4").view(np.uint8).reshape(-1, 4)  # byte 0 the lowest
+    return rgba.astype(np.float32) / np.float32(255.0)
 
 
 def decode_ids(color: np.ndarray) -> np.ndarray:
     """(H, W, 4) uint8 RGBA as (H, W) uint32 ids, byte 0 the lowest."""
-    c = color.astype(np.uint32)
-    return c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16) | (c[..., 3] << 24)
+    return np.ascontiguousarray(color).view("<u4")[..., 0].astype(np.uint32)
 
 
 def triangle_offsets(meshes) -> np.ndarray:
@@ -111,7 +110,8 @@ def id_pass(width: int, height: int, base: DrawState, view: np.ndarray, meshes, 
     """
     fb = Framebuffer(width, height)
     fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
-    state = dataclasses.replace(base, lighting=None, texture=None, shade_model="flat")
+    state = dataclasses.replace(base, lighting=None, texture=None, shade_model="flat", viewport=(0, 0, width, height),
+                                scissor=None)
     for mesh, offset in zip(meshes, offsets[:-1]):
         n, m = len(mesh.positions), len(mesh.indices)
         if m == 0:
@@ -141,31 +141,39 @@ def _homogeneous(positions: np.ndarray) -> np.ndarray:
     return np.concatenate([positions, np.ones((len(positions), 1))], axis=1)
 
 
+def _apply(matrix: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """``matrix @ row`` for each row.  (``rows @ matrix.T`` measured 30x slower: the transposed view.)"""
+    return rows @ np.ascontiguousarray(matrix.T)
+
+
 def _unit(v: np.ndarray) -> np.ndarray:
-    length = np.linalg.norm(v, axis=-1, keepdims=True)
+    length = np.sqrt(np.einsum("...i,...i->...", v, v))[..., None]
     return np.divide(v, length, out=np.zeros_like(v), where=length > 0)
 
 
-def barycentrics(clip: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """(K, 3) perspective-correct barycentrics of the points seen through NDC (x, y) ``s`` (K, 2).
+def _vertex_arrays(meshes, view: np.ndarray, projection: np.ndarray, normals: bool, flat: bool):
+    """All meshes' vertices, stacked, as ``kernels.outputs.pixel_attributes`` reads them, and their triangles."""
+    tris, clip_xyw, eye_zw, eye_xyz, eye_normals = [], [], [], [], []
+    first = 0
+    for mesh in meshes:
+        eye_from_object = view @ mesh.transform
+        eye = _apply(eye_from_object, _homogeneous(mesh.positions))
+        clip_xyw.append(_apply(projection, eye)[:, [0, 1, 3]])
+        eye_zw.append(eye[:, 2:4])
+        if normals and flat:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                eye_xyz.append(eye[:, :3] / eye[:, 3:4])
+        elif normals:
+            normal_from_object = np.linalg.inv(eye_from_object[:3, :3]).T
+            eye_normals.append(_unit(_apply(normal_from_object, mesh.vertex_normals())))  # GL_NORMALIZE per vertex
+        tris.append(mesh.indices + first)
+        first += len(mesh.positions)
 
-    ``clip`` (K, 3, 4) holds each point's triangle in clip space.  The point
-    ``sum b_i V_i`` (V_i = (x, y, w)) is on the pixel's ray when it is a
-    multiple of (x_ndc, y_ndc, 1); the rows of [V0 V1 V2]^-1 are the cross
-    products below (up to the determinant, which the sum to 1 removes).  An
-    edge-on triangle (the plane through the eye) has no such point: its
-    pixels get the centroid.
-    """
-    v = clip[:, :, [0, 1, 3]]
-    rows = np.stack([np.cross(v[:, 1], v[:, 2]), np.cross(v[:, 2], v[:, 0]), np.cross(v[:, 0], v[:, 1])], axis=1)
-    sh = np.concatenate([s, np.ones((len(s), 1))], axis=1)
-    b = np.einsum("kij,kj->ki", rows, sh)
-    total = b.sum(axis=1, keepdims=True)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        b = b / total
-    bad = ~np.isfinite(b).all(axis=1) | (np.abs(total[:, 0]) <= 1e-300)
-    b[bad] = 1.0 / 3.0
-    return b
+    def stack(parts, width):
+        return np.ascontiguousarray(np.concatenate(parts)) if parts else np.zeros((0, width))
+
+    return (stack(tris, 3).astype(np.int64), stack(clip_xyw, 3), stack(eye_zw, 2), stack(eye_xyz, 3),
+            stack(eye_normals, 3))
 
 
 def attributes(gid: np.ndarray, meshes, offsets: np.ndarray, view: np.ndarray, projection: np.ndarray,
@@ -173,49 +181,29 @@ def attributes(gid: np.ndarray, meshes, offsets: np.ndarray, view: np.ndarray, p
     """The requested per-pixel arrays from the id image ``gid`` (H, W) uint32 (0 = background)."""
     height, width = gid.shape
     out = {}
-    covered = gid > 0
-    g = gid[covered].astype(np.int64) - 1
-    mesh_of = np.searchsorted(offsets, g, side="right") - 1
-    tri_of = g - offsets[mesh_of]
-    if "object_id" in names:
-        out["object_id"] = np.full((height, width), -1, dtype=np.int32)
-        out["object_id"][covered] = mesh_of
-    if "triangle_id" in names:
-        out["triangle_id"] = np.full((height, width), -1, dtype=np.int32)
-        out["triangle_id"][covered] = tri_of
+    if "object_id" in names or "triangle_id" in names:
+        covered = np.flatnonzero(gid.ravel())
+        g = gid.ravel()[covered].astype(np.int64) - 1
+        mesh_of = np.searchsorted(offsets, g, side="right") - 1
+        for name, value in (("object_id", mesh_of), ("triangle_id", g - offsets[mesh_of])):
+            if name in names:
+                ids = np.full(height * width, -1, dtype=np.int32)
+                ids[covered] = value
+                out[name] = ids.reshape(height, width)
     want_depth, want_normal = "linear_depth" in names, "normal" in names
     if not (want_depth or want_normal):
         return out
-    xs, ys = pixel_ndc(width, height)
-    s = np.stack([xs[covered], ys[covered]], axis=1)
-    depth = np.empty(len(g))
-    normal = np.empty((len(g), 3))
-    for m in np.unique(mesh_of):
-        mesh = meshes[m]
-        at = np.flatnonzero(mesh_of == m)
-        tris, inv = np.unique(tri_of[at], return_inverse=True)
-        corners = mesh.indices[tris]  # (U, 3) vertex indices
-        eye_from_object = view @ mesh.transform
-        eye = _homogeneous(mesh.positions)[corners] @ eye_from_object.T  # (U, 3, 4)
-        b = barycentrics((eye @ projection.T)[inv], s[at])
-        if want_depth:
-            p = np.einsum("ki,kij->kj", b, eye[inv])
-            depth[at] = -p[:, 2] / p[:, 3]
-        if want_normal:
-            if flat:
-                e = eye[:, :, :3] / eye[:, :, 3:4]
-                face = _unit(np.cross(e[:, 1] - e[:, 0], e[:, 2] - e[:, 0]))
-                normal[at] = face[inv] if front_ccw else -face[inv]
-            else:
-                normal_from_object = np.linalg.inv(eye_from_object[:3, :3]).T
-                n = _unit(mesh.vertex_normals()[corners] @ normal_from_object.T)  # GL_NORMALIZE per vertex
-                normal[at] = _unit(np.einsum("ki,kij->kj", b, n[inv]))
+    tris, clip_xyw, eye_zw, eye_xyz, eye_normals = _vertex_arrays(meshes, view, projection, want_normal, flat)
+    if gid.size and int(gid.max()) > len(tris):
+        raise ValueError(f"gid holds triangle {int(gid.max()) - 1}, the meshes have {len(tris)}")
+    depth = np.full((height, width) if want_depth else (1, 1), np.inf, dtype=np.float32)
+    normal = np.zeros((height, width, 3) if want_normal else (1, 1, 3), dtype=np.float32)
+    pixel_attributes(np.ascontiguousarray(gid, dtype=np.uint32), tris, clip_xyw, eye_zw, eye_xyz, eye_normals,
+                     flat, not front_ccw, want_depth, want_normal, depth, normal)
     if want_depth:
-        out["linear_depth"] = np.full((height, width), np.inf, dtype=np.float32)
-        out["linear_depth"][covered] = depth
+        out["linear_depth"] = depth
     if want_normal:
-        out["normal"] = np.zeros((height, width, 3), dtype=np.float32)
-        out["normal"][covered] = normal
+        out["normal"] = normal
     return out
 
 
@@ -232,14 +220,14 @@ def linear_depth_from_window(depth: np.ndarray, projection: np.ndarray, depth_ra
     xs, ys = pixel_ndc(width, height)
     z_ndc = (depth.astype(np.float64) - (n + f) / 2.0) / ((f - n) / 2.0)
     ndc = np.stack([xs, ys, z_ndc, np.ones_like(z_ndc)], axis=-1)
-    eye = ndc @ np.linalg.inv(projection).T
+    eye = _apply(np.linalg.inv(projection), ndc.reshape(-1, 4)).reshape(ndc.shape)
     return (-eye[..., 2] / eye[..., 3]).astype(np.float32)
 
 
 def eye_depth_bounds(projection: np.ndarray) -> tuple[float, float]:
     """The least and greatest ``-z_eye`` over the view volume (its eight corners): where linear depth can be."""
     corners = np.array([[x, y, z, 1.0] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
-    eye = corners @ np.linalg.inv(projection).T
+    eye = _apply(np.linalg.inv(projection), corners)
     d = -eye[:, 2] / eye[:, 3]
     return float(d.min()), float(d.max())
 
