@@ -156,7 +156,7 @@ def load_model(source) -> Model:
     else:
         loaded = source
     if isinstance(loaded, trimesh.Trimesh):
-        meshes, lights, cam = [mesh_from_trimesh(loaded)], [], None
+        meshes, lights, cam = [mesh_from_trimesh(part) for part in _by_material(loaded)], [], None
     elif isinstance(loaded, trimesh.Scene):
         meshes = _scene_meshes(loaded)
         lights = _gltf_lights(loaded)
@@ -179,8 +179,39 @@ def _scene_meshes(scene) -> list[Mesh]:
         world_from_node, geom_name = scene.graph[node]
         geom = scene.geometry.get(geom_name)
         if isinstance(geom, trimesh.Trimesh) and len(geom.faces):
-            meshes.append(mesh_from_trimesh(geom, world_from_node, textures))
+            meshes.extend(mesh_from_trimesh(part, world_from_node, textures) for part in _by_material(geom))
     return meshes
+
+
+def _by_material(mesh) -> list:
+    """The mesh, or one piece per material when trimesh gave it a ``MultiMaterial`` with ``face_materials``.
+
+    (trimesh's glTF loader does so when it merges primitives.)  Fixed-function
+    GL has one material per draw, so each piece becomes its own Mesh.
+    """
+    from trimesh.visual.material import MultiMaterial
+
+    visual = mesh.visual
+    material = getattr(visual, "material", None)
+    per_face = getattr(visual, "face_materials", None)
+    if not isinstance(material, MultiMaterial) or per_face is None:
+        return [mesh]
+    per_face = np.asarray(per_face, dtype=np.int64)
+    if per_face.shape != (len(mesh.faces),) or (per_face < 0).any() or (per_face >= len(material.materials)).any():
+        raise ValueError(f"face_materials must hold one index in [0, {len(material.materials)}) per face "
+                         f"({len(mesh.faces)}), got shape {per_face.shape}")
+    trimesh = _trimesh()
+    normals = np.asarray(mesh.vertex_normals)
+    uv = None if getattr(visual, "uv", None) is None else np.asarray(visual.uv)
+    parts = []
+    for k in np.unique(per_face):
+        faces = np.asarray(mesh.faces)[per_face == k]
+        used, local = np.unique(faces, return_inverse=True)
+        part_visual = trimesh.visual.TextureVisuals(uv=None if uv is None else uv[used],
+                                                    material=material.materials[k])
+        parts.append(trimesh.Trimesh(np.asarray(mesh.vertices)[used], local.reshape(-1, 3),
+                                     vertex_normals=normals[used], visual=part_visual, process=False))
+    return parts
 
 
 # ---------------------------------------------------------------------------
@@ -253,7 +284,10 @@ def _material(mat) -> tuple[Material, object, tuple]:
     """(``Material``, PIL image or None, base colour RGBA) of any trimesh material."""
     from trimesh.visual.material import MultiMaterial, PBRMaterial, SimpleMaterial
 
-    if isinstance(mat, MultiMaterial) and len(mat.materials):
+    if isinstance(mat, MultiMaterial):
+        if len(mat.materials) != 1:
+            raise ValueError(f"a mesh with {len(mat.materials)} materials must be split first: pass it to "
+                             "raster.load, which makes one Mesh per material")
         mat = mat.materials[0]
     if isinstance(mat, PBRMaterial):
         base = _unit(mat.baseColorFactor) if mat.baseColorFactor is not None else (1.0, 1.0, 1.0, 1.0)

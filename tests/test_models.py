@@ -257,6 +257,32 @@ def test_glb_vertex_colours_multiply_the_base_colour(tmp_path):
     assert _differs(got, raster.render(raster.Scene([alone], lights=_default_lights()), cam, W, H))
 
 
+def test_merged_primitives_keep_their_materials(tmp_path):
+    # Two primitives of one glTF mesh, red and blue; trimesh's merge_primitives gives one mesh with a
+    # MultiMaterial and face_materials, which becomes one Mesh per material.
+    left = trimesh.Trimesh(QUAD_POS * [0.5, 1, 1] - [0.5, 0, 0], QUAD_TRIS, process=False)
+    right = trimesh.Trimesh(QUAD_POS * [0.5, 1, 1] + [0.5, 0, 0], QUAD_TRIS, process=False)
+    red, blue = (PBRMaterial(baseColorFactor=c, metallicFactor=0.0) for c in ((255, 0, 0, 255), (0, 0, 255, 255)))
+    left.visual, right.visual = TextureVisuals(material=red), TextureVisuals(material=blue)
+    for name, data in trimesh.exchange.gltf.export_gltf(trimesh.Scene([left, right])).items():
+        (tmp_path / name).write_bytes(data)
+    tree = json.loads((tmp_path / "model.gltf").read_text())
+    tree["meshes"] = [{"primitives": [m["primitives"][0] for m in tree["meshes"]]}]
+    tree["nodes"] = [{"mesh": 0}]
+    tree["scenes"] = [{"nodes": [0]}]
+    (tmp_path / "model.gltf").write_text(json.dumps(tree))
+    merged = trimesh.load(tmp_path / "model.gltf", merge_primitives=True)
+    (geom,) = merged.geometry.values()
+    assert len(geom.visual.material.materials) == 2  # what the split is for
+    model = raster.load(merged)
+    assert sorted(m.material.diffuse[:3] for m in model) == [(0.0, 0.0, 1.0), (1.0, 0.0, 0.0)]
+    f = raster.render(model, _camera(eye=(0.0, 0.0, 3.0)), W, H)
+    assert f.color[H // 2, W // 4, 0] > 100 and f.color[H // 2, W // 4, 2] < 30
+    assert f.color[H // 2, 3 * W // 4, 2] > 100 and f.color[H // 2, 3 * W // 4, 0] < 30
+    with pytest.raises(ValueError, match="2 materials"):
+        raster.Mesh.from_trimesh(geom)
+
+
 # ---------------------------------------------------------------------------
 # glTF punctual lights
 
