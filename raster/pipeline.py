@@ -326,9 +326,13 @@ def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, s
 
 
 def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None, texcoords=None, *,
-         specialised: bool = True) -> None:
+         specialised: bool = True, sample_offset=None) -> None:
     """Render one batch of triangles into ``fb`` (see the module docstring).
 
+    ``sample_offset`` (dx, dy) in 1/256 pixel moves the geometry by minus
+    that after clipping, so each pixel centre samples the scene at that
+    offset (supersampling's passes); multiples of 1/256 keep the snapped
+    vertices, and so coverage, exactly those of a sample there.
     ``specialised=False`` runs the raster kernel compiled with every feature
     in and the key tested at run time, for measuring what specialisation buys.
     """
@@ -349,6 +353,8 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     tris, provoking, skip, pos_window, attrs = clip_stage(tris, pos_clip, pos_window, shading.attrs, codes,
                                                           window, guard)
     shading = shading._replace(attrs=attrs)
+    if sample_offset is not None:
+        pos_window[:, :2] -= np.asarray(sample_offset, dtype=np.float64) / setup_kernel.ONE
     perspective = not _is_affine(state, pos)
     # Lit colours vary over a triangle even where the vertex colours are all one.
     varying = per_vertex or state.lighting is not None

@@ -11,6 +11,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from kernels.multisample import COUNTS, sample_offsets
+
 from . import lighting as lowering
 from . import outputs as _outputs
 from . import transform
@@ -396,11 +398,21 @@ def _lighting(scene: Scene, camera: Camera, mesh: Mesh, shading: str, local_view
     )
 
 
+ANTIALIAS = ("msaa", "ssaa")
+
+
+def _samples(samples) -> int:
+    """The sample count, one of kernels.multisample.COUNTS (1, 4, 8, 16); ValueError naming it otherwise."""
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or int(samples) not in COUNTS:
+        raise ValueError(f"samples must be one of {COUNTS}, got {samples!r}")
+    return int(samples)
+
+
 def render(scene, camera: Camera | None = None, width: int = 640, height: int = 480, *,
            background=(0.0, 0.0, 0.0, 1.0), depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
            front_face: str = "ccw", shading: str = "smooth", local_viewer: bool = False,
            two_side: bool = False, separate_specular: bool = False, texture_env: str = "modulate",
-           outputs=()) -> Frame:
+           outputs=(), samples: int = 1, antialias: str = "msaa") -> Frame:
     """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
 
     ``cull`` is None, "back", "front" or "front_and_back"; ``shading`` is
@@ -413,9 +425,17 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
     ``outputs`` names the arrays wanted beside colour and depth
     ("linear_depth", "normal", "object_id", "triangle_id"; see
     ``raster.outputs``): none by default.
+
+    ``samples`` (1, 4, 8 or 16) samples per pixel at the standard positions
+    (``kernels.multisample``), averaged: ``antialias="msaa"`` covers and
+    depth-tests each sample and shades once per pixel, ``"ssaa"`` shades every
+    sample.  ``samples=1`` is the ordinary one-sample image.  The depth
+    returned is the nearest sample's; ``outputs`` stay one sample per pixel.
     """
     wanted = _outputs.requested(outputs)
     scene = _as_scene(scene)
+    samples = _samples(samples)
+    _choice("antialias", antialias, ANTIALIAS)
     fb = Framebuffer(width, height)
     if camera is None:
         from .models import Model
@@ -429,7 +449,6 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
         raise ValueError(f"background must be 3 or 4 finite floats, got {background!r}")
     if bg.shape == (3,):
         bg = np.append(bg, 1.0)
-    fb.clear(color=bg, depth=1.0)
     base = DrawState(
         clip_from_eye=camera.projection,
         viewport=(0, 0, fb.width, fb.height),
@@ -440,13 +459,52 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
         shade_model="flat" if _choice("shading", shading, ("smooth", "flat", "phong")) == "flat" else "smooth",
     )
     _choice("texture_env", texture_env, TEXTURE_ENVS)
-    for mesh in scene.meshes:
-        base.eye_from_object = camera.view @ mesh.transform
-        base.lighting = _lighting(scene, camera, mesh, shading, local_viewer, two_side, separate_specular)
-        normals = mesh.vertex_normals() if base.lighting is not None else None
-        base.texture = None if mesh.texture is None else TextureState(mesh.texture, env_mode=texture_env)
-        draw(fb, base, mesh.positions, mesh.indices, mesh.colors, normals, mesh.uvs)
-    frame = Frame(fb.read_color(), fb.read_depth(), camera=camera)
+    lighting = dict(shading=shading, local_viewer=local_viewer, two_side=two_side,
+                    separate_specular=separate_specular, texture_env=texture_env)
+    if samples > 1 and antialias == "ssaa":
+        color, depth = _supersample(fb, scene, camera, base, bg, lighting, sample_offsets(samples))
+    elif samples > 1:
+        raise NotImplementedError("antialias='msaa' with samples > 1 is not built yet; use antialias='ssaa'")
+    else:
+        fb.clear(color=bg, depth=1.0)
+        _draw_scene(fb, scene, camera, base, lighting)
+        color, depth = fb.read_color(), fb.read_depth()
+    frame = Frame(color, depth, camera=camera)
     if wanted:
         _outputs.fill(frame, wanted, scene.meshes, base, camera.view, shading)
     return frame
+
+
+def _draw_scene(fb: Framebuffer, scene: Scene, camera: Camera, base: DrawState, lighting: dict,
+                sample_offset=None) -> None:
+    """Every mesh of ``scene`` into ``fb``, the geometry moved by ``-sample_offset`` (1/256 pixel)."""
+    for mesh in scene.meshes:
+        base.eye_from_object = camera.view @ mesh.transform
+        base.lighting = _lighting(scene, camera, mesh, lighting["shading"], lighting["local_viewer"],
+                                  lighting["two_side"], lighting["separate_specular"])
+        normals = mesh.vertex_normals() if base.lighting is not None else None
+        base.texture = None if mesh.texture is None else TextureState(mesh.texture, env_mode=lighting["texture_env"])
+        draw(fb, base, mesh.positions, mesh.indices, mesh.colors, normals, mesh.uvs, sample_offset=sample_offset)
+
+
+def _supersample(fb: Framebuffer, scene: Scene, camera: Camera, base: DrawState, bg, lighting: dict,
+                 offsets: np.ndarray):
+    """Supersampling: the whole scene once per sample position, every sample shaded, then averaged.
+
+    Each pass renders the ordinary one-sample image of the scene moved by
+    minus the sample's offset, so each pixel centre sees the scene at that
+    sample (the jitter-and-accumulate of GL 1.x's accumulation buffer).  The
+    average rounds as the multisample resolve does (kernels.resolve), so
+    both agree exactly where every sample has the same colour.  Returns
+    (colour, depth) top-down, depth the nearest sample's.
+    """
+    total = np.zeros((fb.height, fb.width, 4), dtype=np.uint32)
+    depth = None
+    for offset in offsets:
+        fb.clear(color=bg, depth=1.0)
+        _draw_scene(fb, scene, camera, base, lighting, sample_offset=offset)
+        total += fb.read_color()
+        d = fb.read_depth()
+        depth = d if depth is None else np.minimum(depth, d)
+    n = len(offsets)
+    return ((total + n // 2) // n).astype(np.uint8), depth
