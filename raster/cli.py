@@ -31,6 +31,9 @@ def main(argv=None) -> int:
     rend.add_argument("--size", type=_size, default=(1024, 768))
     rend.add_argument("--cull", choices=["back", "front"], default=None)
     rend.add_argument("--shading", choices=["smooth", "flat", "phong"], default="smooth")
+    rend.add_argument("--outputs", metavar="DIR", default=None,
+                      help="also write window and linear depth, normals and mesh and triangle ids to DIR "
+                           "(NPY, 16-bit PNG and outputs.json; docs/outputs.md)")
     args = parser.parse_args(argv)
 
     import raster
@@ -49,8 +52,12 @@ def main(argv=None) -> int:
             return 2
         camera = scene.camera(w / h)
     frame = raster.render(scene, camera, w, h, cull=getattr(args, "cull", None), shading=args.shading,
-                          background=(0.12, 0.12, 0.14, 1.0))
+                          background=(0.12, 0.12, 0.14, 1.0),
+                          outputs=raster.outputs.OUTPUTS if getattr(args, "outputs", None) else ())
     frame.save(args.output)
+    if getattr(args, "outputs", None):
+        frame.save_outputs(args.outputs)
+        print(f"wrote the outputs to {args.outputs}")
     print(f"wrote {args.output} ({w}x{h}) in {time.perf_counter() - t0:.2f} s")
     return 0
 

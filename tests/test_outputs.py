@@ -354,3 +354,22 @@ def test_preview_of_each_output(tilted):
         raster.preview(tilted, "albedo")
     with pytest.raises(ValueError, match="outputs"):
         raster.preview(raster.render(quad(), camera(), 8, 8), "normal")
+
+
+def test_cli_writes_the_outputs_of_a_model(tmp_path):
+    import trimesh
+
+    from raster import cli
+
+    box = trimesh.creation.box(extents=(1.0, 0.6, 0.8))
+    box.export(tmp_path / "box.ply")
+    assert cli.main(["render", str(tmp_path / "box.ply"), "-o", str(tmp_path / "box.png"), "--size", "40x30",
+                     "--shading", "flat", "--outputs", str(tmp_path / "out")]) == 0
+    ids = np.load(tmp_path / "out" / "triangle_id.npy")
+    assert ids.shape == (30, 40) and (ids >= 0).any() and (ids < 0).any() and ids.max() < len(box.faces)
+    assert np.all(np.load(tmp_path / "out" / "object_id.npy")[ids >= 0] == 0)
+    normal = np.load(tmp_path / "out" / "normal.npy")[ids >= 0]
+    np.testing.assert_allclose(np.linalg.norm(normal, axis=-1), 1.0, atol=1e-6)
+    # Flat shading on a box: each drawn normal is a face's in eye space (the framing camera sees three faces).
+    assert len(np.unique(np.round(normal, 2), axis=0)) == 3
+    assert (tmp_path / "out" / "outputs.json").exists()
