@@ -373,3 +373,31 @@ def test_cli_writes_the_outputs_of_a_model(tmp_path):
     # Flat shading on a box: each drawn normal is a face's in eye space (the framing camera sees three faces).
     assert len(np.unique(np.round(normal, 2), axis=0)) == 3
     assert (tmp_path / "out" / "outputs.json").exists()
+
+
+def test_orthographic_plane_depth_and_normals_are_analytic():
+    cam = raster.Camera(np.eye(4), raster.ortho(-2.0, 2.0, -1.5, 1.5, 1.0, 10.0))
+    frame = raster.render(quad(1.2, TILT), cam, W, H, outputs=("linear_depth", "normal"))
+    covered = np.isfinite(frame.linear_depth)
+    assert 200 < covered.sum() < W * H
+    x, y = outputs.pixel_ndc(W, H)
+    ex, ey = x * 2.0, y * 1.5  # the rays run along -z from (ex, ey, 0)
+    n, p0 = tilted_normal(), TILT[:3, 3]
+    z = p0[2] - (n[0] * (ex - p0[0]) + n[1] * (ey - p0[1])) / n[2]
+    np.testing.assert_allclose(frame.linear_depth[covered], -z[covered], rtol=2e-7)
+    np.testing.assert_allclose(frame.normal[covered], np.broadcast_to(n, (covered.sum(), 3)), atol=1e-6)
+    assert outputs.eye_depth_bounds(cam.projection) == pytest.approx((1.0, 10.0))
+
+
+def test_attribute_kernel_as_plain_python_agrees(tilted):
+    # The kernel run as Python (as NUMBA_DISABLE_JIT=1 would) on the tilted quad's ids.
+    from kernels.outputs import pixel_attributes
+
+    mesh = quad(0.9, TILT)
+    gid = (tilted.triangle_id + 1).astype(np.uint32)
+    arrays = outputs._vertex_arrays([mesh], np.eye(4), camera().projection, True, False)
+    depth = np.full((H, W), np.inf, np.float32)
+    normal = np.zeros((H, W, 3), np.float32)
+    pixel_attributes.py_func(gid, *arrays, False, False, True, True, depth, normal)
+    np.testing.assert_array_equal(depth, tilted.linear_depth)
+    np.testing.assert_allclose(normal, tilted.normal, atol=1e-7)
