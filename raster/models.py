@@ -255,9 +255,11 @@ def _texture(image, cache: dict) -> Texture:
     """A mipmapped, repeating ``Texture`` of a PIL image (top-down, as ``Texture`` takes it)."""
     key = id(image)
     if key not in cache:
-        if image.mode not in ("L", "LA", "RGB", "RGBA"):
-            image = image.convert("RGBA")
-        cache[key] = Texture(np.asarray(image))
+        if image.mode.startswith("I;16"):
+            pixels = np.asarray(image).astype(np.uint16)  # 16-bit grey: Texture scales uint16 itself
+        else:
+            pixels = np.asarray(image if image.mode in ("L", "LA", "RGB", "RGBA") else image.convert("RGBA"))
+        cache[key] = Texture(pixels)
     return cache[key]
 
 

@@ -118,6 +118,24 @@ def test_obj_material_is_mapped():
     assert model.meshes[0].texture is None  # no image: no texture
 
 
+@pytest.mark.parametrize("mode", ["P", "I;16", "LA"])
+def test_texture_image_modes(mode):
+    rgb = _quadrant_image()
+    if mode == "P":
+        image, want = PIL_Image.fromarray(rgb).convert("P"), np.concatenate([rgb, np.full((8, 8, 1), 255, np.uint8)], axis=2)
+    elif mode == "I;16":
+        grey = (np.arange(64).reshape(8, 8) * 1000).astype(np.uint16)
+        image, want = PIL_Image.fromarray(grey), grey
+    else:
+        la = np.stack([rgb[..., 0], rgb[..., 2]], axis=2)
+        image, want = PIL_Image.fromarray(la, mode="LA"), la
+    assert image.mode == mode
+    tm = trimesh.Trimesh(QUAD_POS, QUAD_TRIS, visual=TextureVisuals(uv=QUAD_UV, material=SimpleMaterial(image=image)),
+                         process=False)
+    texture = raster.Mesh.from_trimesh(tm).texture
+    assert (texture.level(0) == raster.Texture(want).level(0)).all()
+
+
 # ---------------------------------------------------------------------------
 # GLB with a scene graph
 
@@ -207,17 +225,25 @@ def test_glb_without_camera_is_framed(graph_glb):
     _assert_same(raster.render(graph_glb, width=W, height=H), want, what="framed")
 
 
-def test_glb_camera_is_used(tmp_path):
+CAMERA_POSE = _tr([2.0, 1.0, 2.0]) @ _rot(20, [0, 1, 0])  # world_from_camera, looking down its -z
+
+
+@pytest.fixture
+def camera_glb(tmp_path):
+    """A GLB with a camera node and two balls: one 5 units down the camera's -z, one out of its view."""
     ball = trimesh.creation.icosphere(2, 0.3)
     scene = trimesh.Scene()
-    scene.add_geometry(ball, node_name="ball", transform=_tr([2.0, 1.0, -3.0]))
-    scene.add_geometry(ball.copy(), node_name="ball2", transform=_tr([-2.0, 0.0, 0.0]))
-    # The camera at (2, 1, 2) looking down -z at the first ball; the second is out of its view.
-    world_from_camera = _tr([2.0, 1.0, 2.0])
+    scene.add_geometry(ball, node_name="ball", transform=_tr((CAMERA_POSE @ [0.0, 0.0, -5.0, 1.0])[:3]))
+    scene.add_geometry(ball.copy(), node_name="ball2", transform=_tr([-4.0, 0.0, 0.0]))
     scene.camera = trimesh.scene.Camera(fov=(50.0 * ASPECT, 50.0), z_near=0.25)
-    scene.camera_transform = world_from_camera
+    scene.camera_transform = CAMERA_POSE
     path = tmp_path / "camera.glb"
     scene.export(path)
+    return path
+
+
+def test_glb_camera_is_used(camera_glb):
+    path, world_from_camera = camera_glb, CAMERA_POSE
     model = raster.load(path)
     assert model.file_camera is not None
     cam = model.camera(ASPECT)
@@ -421,14 +447,17 @@ def test_trimesh_objects_render_directly():
     assert isinstance(raster.load(ball), raster.Scene) and list(raster.load(ball))[0].indices.shape == (80, 3)
 
 
-def test_cli_renders_a_glb_with_its_camera(tmp_path, graph_glb):
+def test_cli_renders_a_glb_with_its_camera(tmp_path, camera_glb):
     import imageio.v3 as iio
     from raster.cli import main
 
     out = tmp_path / "out.png"
-    assert main(["render", str(graph_glb), "-o", str(out), "--size", f"{W}x{H}"]) == 0
-    want = raster.render(graph_glb, width=W, height=H, background=(0.12, 0.12, 0.14, 1.0))
+    assert main(["render", str(camera_glb), "-o", str(out), "--size", f"{W}x{H}"]) == 0
+    model = raster.load(camera_glb)
+    want = raster.render(model, model.camera(ASPECT), W, H, background=(0.12, 0.12, 0.14, 1.0))
     assert (iio.imread(out) == want.color).all()
+    framed = raster.render(model, raster.Camera.framing(model.bounds(), ASPECT), W, H, background=(0.12, 0.12, 0.14))
+    assert _differs(want, framed)
     assert main(["render", str(tmp_path / "missing.glb"), "-o", str(out)]) == 2
 
 
