@@ -109,7 +109,8 @@ def id_pass(width: int, height: int, base: DrawState, view: np.ndarray, meshes, 
     its own, coloured with the id; the other two keep the mesh's vertices.
     """
     fb = Framebuffer(width, height)
-    fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
+    # Depth cleared to the far end of the depth range: 1, or 0 under render(reversed_z=True).
+    fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=float(base.depth_range[1]))
     state = dataclasses.replace(base, lighting=None, texture=None, shade_model="flat", viewport=(0, 0, width, height),
                                 scissor=None)
     for mesh, offset in zip(meshes, offsets[:-1]):

@@ -378,6 +378,14 @@ def _choice(name: str, value, allowed):
     return value
 
 
+_REVERSED_FUNC = {"less": "greater", "greater": "less", "lequal": "gequal", "gequal": "lequal"}
+
+
+def _reversed_func(func: str) -> str:
+    """The depth function that keeps the same winner when window depth runs from 1 (near) to 0 (far)."""
+    return _REVERSED_FUNC.get(func, func)
+
+
 def _lighting(scene: Scene, camera: Camera, mesh: Mesh, shading: str, local_viewer: bool, two_side: bool,
               separate_specular: bool) -> LightingState | None:
     if not scene.lit:
@@ -412,7 +420,7 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
            background=(0.0, 0.0, 0.0, 1.0), depth_test: bool = True, depth_func: str = "less", cull: str | None = None,
            front_face: str = "ccw", shading: str = "smooth", local_viewer: bool = False,
            two_side: bool = False, separate_specular: bool = False, texture_env: str = "modulate",
-           outputs=(), samples: int = 1, antialias: str = "msaa") -> Frame:
+           outputs=(), samples: int = 1, antialias: str = "msaa", reversed_z: bool = False) -> Frame:
     """Render ``scene`` seen by ``camera`` into a ``width`` x ``height`` Frame.
 
     ``cull`` is None, "back", "front" or "front_and_back"; ``shading`` is
@@ -431,6 +439,14 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
     depth-tests each sample and shades once per pixel, ``"ssaa"`` shades every
     sample.  ``samples=1`` is the ordinary one-sample image.  The depth
     returned is the nearest sample's; ``outputs`` stay one sample per pixel.
+
+    ``reversed_z=True`` (an extension beyond GL 1.x, off by default) maps
+    near to depth 1 and far to 0 in the float32 depth buffer, clears depth to
+    0 and flips ``depth_func`` (less <-> greater, lequal <-> gequal), so the
+    same surfaces win; ``Frame.depth`` then holds the reversed depth.  Float
+    spacing is finest near 0, where the far distances now land, so two
+    surfaces far away are told apart at far smaller separations
+    (docs/accuracy.md has the figures).
     """
     wanted = _outputs.requested(outputs)
     scene = _as_scene(scene)
@@ -449,11 +465,15 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
         raise ValueError(f"background must be 3 or 4 finite floats, got {background!r}")
     if bg.shape == (3,):
         bg = np.append(bg, 1.0)
+    _choice("depth_func", depth_func, DEPTH_FUNCS)
+    if not isinstance(reversed_z, (bool, np.bool_)):
+        raise TypeError(f"reversed_z must be True or False, got {type(reversed_z).__name__}")
     base = DrawState(
         clip_from_eye=camera.projection,
         viewport=(0, 0, fb.width, fb.height),
         depth_test=bool(depth_test),
-        depth_func=_choice("depth_func", depth_func, DEPTH_FUNCS),
+        depth_func=_reversed_func(depth_func) if reversed_z else depth_func,
+        depth_range=(1.0, 0.0) if reversed_z else (0.0, 1.0),
         cull_face=_choice("cull", cull, CULL_FACES),
         front_face=_choice("front_face", front_face, FRONT_FACES),
         shade_model="flat" if _choice("shading", shading, ("smooth", "flat", "phong")) == "flat" else "smooth",
@@ -466,7 +486,7 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
     elif samples > 1:
         raise NotImplementedError("antialias='msaa' with samples > 1 is not built yet; use antialias='ssaa'")
     else:
-        fb.clear(color=bg, depth=1.0)
+        fb.clear(color=bg, depth=base.depth_range[1])  # the far end: 1, or 0 reversed
         _draw_scene(fb, scene, camera, base, lighting)
         color, depth = fb.read_color(), fb.read_depth()
     frame = Frame(color, depth, camera=camera)
@@ -500,11 +520,12 @@ def _supersample(fb: Framebuffer, scene: Scene, camera: Camera, base: DrawState,
     """
     total = np.zeros((fb.height, fb.width, 4), dtype=np.uint32)
     depth = None
+    nearest = np.maximum if base.depth_range[0] > base.depth_range[1] else np.minimum  # reversed_z: near is 1
     for offset in offsets:
-        fb.clear(color=bg, depth=1.0)
+        fb.clear(color=bg, depth=base.depth_range[1])
         _draw_scene(fb, scene, camera, base, lighting, sample_offset=offset)
         total += fb.read_color()
         d = fb.read_depth()
-        depth = d if depth is None else np.minimum(depth, d)
+        depth = d if depth is None else nearest(depth, d)
     n = len(offsets)
     return ((total + n // 2) // n).astype(np.uint8), depth
