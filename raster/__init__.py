@@ -7,6 +7,8 @@ transforms of ``raster.transform`` under their own names; the GL front end in
 
 from .display import frames_grid, preview
 from .framebuffer import Framebuffer
+from .animate import animate, keyframes, turntable
+from .batch import Job, iter_frames, render_many
 from .scene import Camera, Frame, Light, Material, Mesh, Scene, load, render
 from .state import DrawState
 from .texture import Texture
@@ -15,8 +17,9 @@ from .transform import (frustum, look_at, normal_matrix, oblique, ortho, perspec
                         translate, view_from_vrp, viewport)
 
 __all__ = [
-    "Camera", "DrawState", "Frame", "Framebuffer", "Light", "Material", "Mesh", "Texture", "models", "texmap", "Scene",
-    "frames_grid", "frustum", "load", "look_at", "normal_matrix", "oblique", "ortho", "outputs", "perspective",
-    "preview", "render", "rotate", "scale", "translate",
+    "Camera", "DrawState", "Frame", "Framebuffer", "Job", "Light", "Material", "Mesh", "Texture", "models", "texmap",
+    "Scene", "animate", "frames_grid", "frustum", "iter_frames", "keyframes", "load", "look_at", "normal_matrix",
+    "oblique", "ortho", "outputs", "perspective", "preview", "render", "render_many", "rotate", "scale", "translate",
+    "turntable",
     "view_from_vrp", "viewport",
 ]

@@ -17,6 +17,33 @@ def _size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def _animation_arguments(parser: argparse.ArgumentParser) -> None:
+    group = parser.add_argument_group("animation", "with --turntable N, -o names a .gif or .mp4 (.mov, .mkv)")
+    group.add_argument("--turntable", type=int, metavar="N", default=None,
+                       help="render N frames circling the scene about its up axis instead of one picture")
+    group.add_argument("--fps", type=float, default=30.0)
+    group.add_argument("--elevation", type=float, default=20.0, help="degrees above the horizon (default 20)")
+    group.add_argument("--up", choices=["x", "y", "z"], default="y", help="the scene's up axis (default y)")
+    group.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def _turntable(args, scene, w: int, h: int, options: dict, t0: float) -> int:
+    from raster.animate import animate, turntable
+
+    if args.turntable < 1:
+        print(f"raster: --turntable must be a positive number of frames, got {args.turntable}", file=sys.stderr)
+        return 2
+    up = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}[args.up]
+    try:
+        path = turntable(scene, args.turntable, aspect=w / h, up=up, elevation=args.elevation)
+        animate(scene, path, w, h, args.output, fps=args.fps, progress=False if args.quiet else None, **options)
+    except (ValueError, ModuleNotFoundError) as exc:
+        print(f"raster: {exc}", file=sys.stderr)
+        return 2
+    print(f"wrote {args.output} ({args.turntable} frames, {w}x{h}) in {time.perf_counter() - t0:.2f} s")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="raster", description="A software rasterizer for the OpenGL fixed-function pipeline.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -34,6 +61,8 @@ def main(argv=None) -> int:
     rend.add_argument("--outputs", metavar="DIR", default=None,
                       help="also write window and linear depth, normals and mesh and triangle ids to DIR "
                            "(NPY, 16-bit PNG and outputs.json; docs/outputs.md)")
+    for p in (demo, rend):
+        _animation_arguments(p)
     args = parser.parse_args(argv)
 
     import raster
@@ -51,8 +80,10 @@ def main(argv=None) -> int:
             print(f"raster: cannot load {args.model}: {exc}", file=sys.stderr)
             return 2
         camera = scene.camera(w / h)
-    frame = raster.render(scene, camera, w, h, cull=getattr(args, "cull", None), shading=args.shading,
-                          background=(0.12, 0.12, 0.14, 1.0),
+    options = dict(cull=getattr(args, "cull", None), shading=args.shading, background=(0.12, 0.12, 0.14, 1.0))
+    if args.turntable is not None:
+        return _turntable(args, scene, w, h, options, t0)
+    frame = raster.render(scene, camera, w, h, **options,
                           outputs=raster.outputs.OUTPUTS if getattr(args, "outputs", None) else ())
     frame.save(args.output)
     if getattr(args, "outputs", None):

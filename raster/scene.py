@@ -265,8 +265,11 @@ class Camera:
         return cls(transform.look_at(eye, at, up), transform.perspective(fovy, aspect, near, far))
 
     @classmethod
-    def framing(cls, bounds, aspect=1.0, fovy=40.0, direction=(1.0, 0.8, 1.4)) -> "Camera":
-        """A perspective camera that sees the whole box ``bounds`` (2, 3) from ``direction``."""
+    def framing(cls, bounds, aspect=1.0, fovy=40.0, direction=(1.0, 0.8, 1.4), up=None) -> "Camera":
+        """A perspective camera that sees the whole box ``bounds`` (2, 3) from ``direction``.
+
+        ``up`` is the world direction shown upward (+y, or -z when looking along y, if None).
+        """
         lo, hi = np.asarray(bounds, dtype=np.float64)
         centre = (lo + hi) / 2.0
         radius = max(float(np.linalg.norm(hi - lo)) / 2.0, 1e-9)
@@ -277,7 +280,8 @@ class Camera:
         fit = min(half, np.arctan(np.tan(half) * aspect))
         distance = radius / np.sin(fit)
         eye = centre + d * distance
-        up = (0.0, 1.0, 0.0) if abs(d[1]) < 0.99 else (0.0, 0.0, -1.0)
+        if up is None:
+            up = (0.0, 1.0, 0.0) if abs(d[1]) < 0.99 else (0.0, 0.0, -1.0)
         near = max(distance - radius * 1.01, distance * 1e-3)
         return cls(transform.look_at(eye, centre, up),
                    transform.perspective(fovy, aspect, near, distance + radius * 1.01))
