@@ -44,6 +44,26 @@ def _turntable(args, scene, w: int, h: int, options: dict, t0: float) -> int:
     return 0
 
 
+def _output_options(parser) -> None:
+    parser.add_argument("--outputs", metavar="DIR", default=None,
+                        help="also write window and linear depth, normals and mesh and triangle ids to DIR "
+                             "(NPY, 16-bit PNG and outputs.json; docs/outputs.md)")
+    parser.add_argument("--outputs-preview", metavar="PNG", default=None,
+                        help="also write a picture of the colour, normals, triangle ids and linear depth side by side")
+
+
+def _save_outputs(frame, directory, preview) -> None:
+    import raster
+
+    if directory:
+        frame.save_outputs(directory)
+        print(f"wrote the outputs to {directory}")
+    if preview:
+        names = ("color", "normal", "triangle_id", "linear_depth")
+        raster.frames_grid([raster.preview(frame, n) for n in names], columns=2).save(preview)
+        print(f"wrote {preview}")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="raster", description="A software rasterizer for the OpenGL fixed-function pipeline.")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -58,11 +78,9 @@ def main(argv=None) -> int:
     rend.add_argument("--size", type=_size, default=(1024, 768))
     rend.add_argument("--cull", choices=["back", "front"], default=None)
     rend.add_argument("--shading", choices=["smooth", "flat", "phong"], default="smooth")
-    rend.add_argument("--outputs", metavar="DIR", default=None,
-                      help="also write window and linear depth, normals and mesh and triangle ids to DIR "
-                           "(NPY, 16-bit PNG and outputs.json; docs/outputs.md)")
-    for p in (demo, rend):
-        _animation_arguments(p)
+    for command in (demo, rend):
+        _animation_arguments(command)
+        _output_options(command)
     args = parser.parse_args(argv)
 
     import raster
@@ -84,11 +102,9 @@ def main(argv=None) -> int:
     if args.turntable is not None:
         return _turntable(args, scene, w, h, options, t0)
     frame = raster.render(scene, camera, w, h, **options,
-                          outputs=raster.outputs.OUTPUTS if getattr(args, "outputs", None) else ())
+                          outputs=raster.outputs.OUTPUTS if args.outputs or args.outputs_preview else ())
     frame.save(args.output)
-    if getattr(args, "outputs", None):
-        frame.save_outputs(args.outputs)
-        print(f"wrote the outputs to {args.outputs}")
+    _save_outputs(frame, args.outputs, args.outputs_preview)
     print(f"wrote {args.output} ({w}x{h}) in {time.perf_counter() - t0:.2f} s")
     return 0
 

@@ -364,7 +364,8 @@ def test_cli_writes_the_outputs_of_a_model(tmp_path):
     box = trimesh.creation.box(extents=(1.0, 0.6, 0.8))
     box.export(tmp_path / "box.ply")
     assert cli.main(["render", str(tmp_path / "box.ply"), "-o", str(tmp_path / "box.png"), "--size", "40x30",
-                     "--shading", "flat", "--outputs", str(tmp_path / "out")]) == 0
+                     "--shading", "flat", "--outputs", str(tmp_path / "out"),
+                     "--outputs-preview", str(tmp_path / "preview.png")]) == 0
     ids = np.load(tmp_path / "out" / "triangle_id.npy")
     assert ids.shape == (30, 40) and (ids >= 0).any() and (ids < 0).any() and ids.max() < len(box.faces)
     assert np.all(np.load(tmp_path / "out" / "object_id.npy")[ids >= 0] == 0)
@@ -373,6 +374,9 @@ def test_cli_writes_the_outputs_of_a_model(tmp_path):
     # Flat shading on a box: each drawn normal is a face's in eye space (the framing camera sees three faces).
     assert len(np.unique(np.round(normal, 2), axis=0)) == 3
     assert (tmp_path / "out" / "outputs.json").exists()
+    preview = iio.imread(tmp_path / "preview.png")  # colour, normals, triangle ids, linear depth in a 2x2 grid
+    assert preview.shape == (2 * 30 + 4, 2 * 40 + 4, 4)
+    np.testing.assert_array_equal(preview[:30, :40], iio.imread(tmp_path / "box.png"))
 
 
 def test_orthographic_plane_depth_and_normals_are_analytic():
