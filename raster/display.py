@@ -110,7 +110,8 @@ def preview(frame, name: str) -> np.ndarray:
         rgb = np.round((np.clip(value, -1, 1) + 1) * 127.5).astype(np.uint8)
         rgb[~value.any(axis=-1)] = 0
     else:
-        drawn = np.isfinite(value) & (value < 1.0 if name == "depth" else True)
+        # Window depth: the clear value is 1, or 0 under reversed_z; linear depth: inf.
+        drawn = (value > 0.0) & (value < 1.0) if name == "depth" else np.isfinite(value)
         grey = np.zeros(value.shape, dtype=np.uint8)
         if drawn.any():
             lo, hi = float(value[drawn].min()), float(value[drawn].max())

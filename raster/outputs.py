@@ -214,7 +214,8 @@ def linear_depth_from_window(depth: np.ndarray, projection: np.ndarray, depth_ra
     The alternative to ``render(outputs=("linear_depth",))`` that needs no id
     pass; its precision is that of float32 window depth, which is poor far
     from the near plane of a perspective projection (docs/outputs.md).
-    Background pixels (depth 1) come out at the far plane, not ``inf``.
+    Background pixels come out at the far plane, not ``inf``.  Under
+    ``render(reversed_z=True)`` pass ``depth_range=(1.0, 0.0)``.
     """
     height, width = depth.shape
     n, f = depth_range

@@ -405,3 +405,13 @@ def test_attribute_kernel_as_plain_python_agrees(tilted):
     pixel_attributes.py_func(gid, *arrays, False, False, True, True, depth, normal)
     np.testing.assert_array_equal(depth, tilted.linear_depth)
     np.testing.assert_allclose(normal, tilted.normal, atol=1e-7)
+
+
+def test_outputs_are_the_same_under_reversed_depth():
+    scene = [quad(1.0, raster.translate(-0.6, 0.0, -4.0)), quad(0.5, raster.translate(0.4, 0.0, -3.0)),
+             quad(0.9, TILT)]
+    plain = raster.render(scene, camera(), W, H, outputs=ALL)
+    reversed_ = raster.render(scene, camera(), W, H, outputs=ALL, reversed_z=True)
+    assert set(np.unique(plain.object_id)) == {-1, 0, 1, 2}
+    for name in ("object_id", "triangle_id", "linear_depth", "normal"):
+        np.testing.assert_array_equal(getattr(reversed_, name), getattr(plain, name))
