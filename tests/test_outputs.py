@@ -415,3 +415,20 @@ def test_outputs_are_the_same_under_reversed_depth():
     assert set(np.unique(plain.object_id)) == {-1, 0, 1, 2}
     for name in ("object_id", "triangle_id", "linear_depth", "normal"):
         np.testing.assert_array_equal(getattr(reversed_, name), getattr(plain, name))
+
+
+def test_a_dataset_loop_over_many_views(tmp_path):
+    import pickle
+
+    scene = raster.Scene([quad(0.9, TILT), quad(0.5, raster.translate(0.4, 0.0, -3.0))])
+    views = [raster.Camera(raster.rotate(a, 0, 1, 0), camera().projection) for a in (-5.0, 0.0, 5.0)]
+    frames = raster.render_many([(scene, v) for v in views], W, H, outputs=("object_id", "linear_depth"))
+    for i, frame in enumerate(frames):
+        alone = raster.render(scene, views[i], W, H, outputs=("object_id", "linear_depth"))
+        np.testing.assert_array_equal(frame.object_id, alone.object_id)
+        frame.save_outputs(tmp_path / f"{i:04d}")
+        # Frames cross process boundaries (pools, Dask) with their outputs.
+        back = pickle.loads(pickle.dumps(frame))
+        np.testing.assert_array_equal(back.linear_depth, frame.linear_depth)
+    assert not np.array_equal(frames[0].object_id, frames[2].object_id)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["0000", "0001", "0002"]
