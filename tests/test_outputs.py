@@ -432,3 +432,15 @@ def test_a_dataset_loop_over_many_views(tmp_path):
         np.testing.assert_array_equal(back.linear_depth, frame.linear_depth)
     assert not np.array_equal(frames[0].object_id, frames[2].object_id)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["0000", "0001", "0002"]
+
+
+def test_jupyter_displays_frames_and_grids_as_png(tilted):
+    from IPython.core.formatters import DisplayFormatter
+
+    for item, image in ((tilted, tilted.color), (raster.frames_grid([tilted, tilted]), None)):
+        data, _ = DisplayFormatter().format(item)
+        assert "image/png" in data
+        decoded = iio.imread(data["image/png"])
+        expected = image if image is not None else raster.frames_grid([tilted, tilted]).image
+        np.testing.assert_array_equal(decoded, expected)
+        assert data["text/plain"].startswith(("Frame(", "Grid("))
