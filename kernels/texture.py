@@ -375,8 +375,9 @@ def lod_from_rho2(rho2, params, approx):
     """lambda from rho squared: 0.5 log2(rho2) + bias, clamped to [min_lod, max_lod].
 
     ``approx`` takes llvmpipe's piecewise-linear ``fast_log2`` for log2.  A
-    rho2 that is zero, infinite or NaN gives min_lod (llvmpipe takes such a
-    rho as 0).
+    rho2 of zero (or NaN) gives min_lod, an infinite one (derivatives that
+    overflow float32) max_lod: log2's limits, and what llvmpipe draws (the
+    last level for infinite derivatives, measured in tests/test_stiff.py).
     """
     lo = params[P_MIN_LOD]
     hi = params[P_MAX_LOD]
@@ -385,6 +386,8 @@ def lod_from_rho2(rho2, params, approx):
             lam = _HALF * fast_log2(rho2) + params[P_LOD_BIAS]
         else:
             lam = _HALF * np.log2(rho2) + params[P_LOD_BIAS]
+    elif rho2 == _INF:
+        lam = hi
     else:
         lam = lo
     lam = lam if lam <= hi else hi

@@ -855,3 +855,13 @@ if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "--glu-worker":
         sys.exit(_glu_worker(sys.argv[2], sys.argv[3]))
     sys.exit(pytest.main([__file__, *sys.argv[1:]]))
+
+
+def test_lod_of_zero_infinite_and_nan_derivatives():
+    # rho = 0: log2 -> -inf, min_lod; rho = inf (derivatives overflowing float32): max_lod, the last
+    # level, as llvmpipe draws it (tests/test_stiff.py); NaN: min_lod.
+    p = params(min_lod=-2.0, max_lod=7.5)
+    x = np.array([0.0, np.inf, np.nan], f32)
+    out = np.empty((3, 3), f32)
+    _scalars(x, p, out)
+    np.testing.assert_array_equal(out[:, 1], [-2.0, 7.5, -2.0])
