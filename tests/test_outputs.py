@@ -444,3 +444,12 @@ def test_jupyter_displays_frames_and_grids_as_png(tilted):
         expected = image if image is not None else raster.frames_grid([tilted, tilted]).image
         np.testing.assert_array_equal(decoded, expected)
         assert data["text/plain"].startswith(("Frame(", "Grid("))
+
+
+def test_outputs_of_an_antialiased_render_are_one_sample_per_pixel():
+    scene = [quad(1.0, raster.translate(-0.6, 0.0, -4.0)), quad(0.9, TILT)]
+    plain = raster.render(scene, camera(), W, H, outputs=ALL)
+    smooth = raster.render(scene, camera(), W, H, outputs=ALL, samples=4, antialias="ssaa")
+    assert not np.array_equal(smooth.color, plain.color)  # the edges are blended
+    for name in ("object_id", "triangle_id", "linear_depth", "normal"):
+        np.testing.assert_array_equal(getattr(smooth, name), getattr(plain, name))
