@@ -121,3 +121,36 @@ def test_measured_separation_is_within_a_factor_of_the_float32_bound(d, reversed
 def test_reversed_gain_grows_with_distance():
     gains = [dp.worst_separation(d, NEAR, FAR) / dp.worst_separation(d, NEAR, FAR, True) for d in (0.01, 1.0, 100.0)]
     assert gains[0] > 4 and gains[1] > 100 and gains[2] > 10_000, gains
+
+
+def _gl_planes(gl, d, delta, reversed_z):
+    """raster.gl: the plane at d (green), then one at d + delta (red), LEQUAL or, reversed, GEQUAL."""
+    gl.glViewport(0, 0, 4, 4)
+    gl.glClearDepth(0.0 if reversed_z else 1.0)
+    gl.glDepthRange(1.0, 0.0) if reversed_z else gl.glDepthRange(0.0, 1.0)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glDepthFunc(gl.GL_GEQUAL if reversed_z else gl.GL_LEQUAL)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.gluPerspective(dp.FOVY, 1.0, NEAR, FAR)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    for z, rgb in ((d, (0, 1, 0)), (d + delta, (1, 0, 0))):
+        h = 2.0 * z * np.tan(np.radians(dp.FOVY) / 2.0)
+        gl.glColor3f(*rgb)
+        gl.glBegin(gl.GL_TRIANGLES)
+        for x, y in ((-h, -h), (h, -h), (h, h), (-h, -h), (h, h), (-h, h)):
+            gl.glVertex3d(x, y, -z)
+        gl.glEnd()
+    img = np.frombuffer(gl.glReadPixels(0, 0, 4, 4, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE), np.uint8).reshape(4, 4, 4)
+    return bool(np.all(img[..., 1] == 255) and np.all(img[..., 0] == 0))
+
+
+def test_raster_gl_gets_the_same_gain_from_gl_depth_range():
+    """glDepthRange(1, 0) + glClearDepth(0) + GL_GEQUAL is reversed_z in GL's own names."""
+    import raster.gl as gl
+
+    with gl.Context(4, 4):
+        assert not _gl_planes(gl, 1000.0, 1.0, reversed_z=False)
+        assert _gl_planes(gl, 1000.0, 1.0, reversed_z=True)
