@@ -1,7 +1,7 @@
 """Pictures for notebooks: frames side by side, and the outputs made visible.
 
-``frames_grid(items, columns=None)`` lays Frames (their colour) or uint8
-images out in rows, each in a cell the size of the largest, centred, and
+``frames_grid(items, columns=None)`` lays Frames (their colour), Grids or
+uint8 images out in rows, each in a cell the size of the largest, centred, and
 gives a ``Grid`` that shows itself in Jupyter (``_repr_png_``) and saves as
 PNG.  ``preview(frame, name)`` turns one of a Frame's arrays (``raster.outputs``)
 into an RGBA8 picture to put in such a grid.
@@ -34,8 +34,7 @@ class Grid:
 
 
 def _rgba(item, i: int) -> np.ndarray:
-    image = getattr(item, "color", item)
-    image = np.asarray(image)
+    image = np.asarray(item.color if hasattr(item, "color") else item.image if isinstance(item, Grid) else item)
     if image.dtype != np.uint8:
         raise TypeError(f"frames[{i}] must be a Frame or a uint8 image, got dtype {image.dtype}")
     if image.ndim == 2:
@@ -50,7 +49,7 @@ def _rgba(item, i: int) -> np.ndarray:
 
 
 def frames_grid(frames, columns: int | None = None, gap: int = 4, background=(255, 255, 255, 255)) -> Grid:
-    """``frames`` (Frames or uint8 images) in rows of ``columns`` (all in one row by default).
+    """``frames`` (Frames, Grids or uint8 images) in rows of ``columns`` (all in one row by default).
 
     Each picture sits centred in a cell as large as the largest; cells are
     ``gap`` pixels apart, on ``background`` (RGBA8).

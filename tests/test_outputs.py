@@ -326,6 +326,8 @@ def test_frames_grid_lays_frames_out_in_rows():
     np.testing.assert_array_equal(iio.imread(grid._repr_png_()), img)
     one_row = raster.frames_grid([a, c])
     assert one_row.image.shape == (4, 6 + 4 + 6, 4)
+    nested = raster.frames_grid([one_row, a], columns=1, gap=0)  # a grid goes into a grid as its image
+    np.testing.assert_array_equal(nested.image[:4], one_row.image)
 
 
 @pytest.mark.parametrize("kwargs", [dict(columns=0), dict(columns=1.5), dict(gap=-1), dict(background=(1, 2))])
