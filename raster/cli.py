@@ -25,6 +25,16 @@ def _animation_arguments(parser: argparse.ArgumentParser) -> None:
     group.add_argument("--elevation", type=float, default=20.0, help="degrees above the horizon (default 20)")
     group.add_argument("--up", choices=["x", "y", "z"], default="y", help="the scene's up axis (default y)")
     group.add_argument("--quiet", action="store_true", help="no progress bar")
+    group.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                       help="render the frames on the Dask cluster whose scheduler is at ADDRESS (raster[dask])")
+
+
+def _client(address: str):
+    try:
+        from distributed import Client
+    except ModuleNotFoundError:
+        raise ModuleNotFoundError("--scheduler needs Dask: pip install 'raster[dask]'") from None
+    return Client(address, timeout=10)
 
 
 def _turntable(args, scene, w: int, h: int, options: dict, t0: float) -> int:
@@ -34,12 +44,18 @@ def _turntable(args, scene, w: int, h: int, options: dict, t0: float) -> int:
         print(f"raster: --turntable must be a positive number of frames, got {args.turntable}", file=sys.stderr)
         return 2
     up = {"x": (1.0, 0.0, 0.0), "y": (0.0, 1.0, 0.0), "z": (0.0, 0.0, 1.0)}[args.up]
+    client = None
     try:
+        client = _client(args.scheduler) if args.scheduler else None
         path = turntable(scene, args.turntable, aspect=w / h, up=up, elevation=args.elevation)
-        animate(scene, path, w, h, args.output, fps=args.fps, progress=False if args.quiet else None, **options)
-    except (ValueError, ModuleNotFoundError) as exc:
+        animate(scene, path, w, h, args.output, fps=args.fps, progress=False if args.quiet else None, client=client,
+                **options)
+    except (ValueError, ModuleNotFoundError, OSError) as exc:
         print(f"raster: {exc}", file=sys.stderr)
         return 2
+    finally:
+        if client is not None:
+            client.close()
     print(f"wrote {args.output} ({args.turntable} frames, {w}x{h}) in {time.perf_counter() - t0:.2f} s")
     return 0
 

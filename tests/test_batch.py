@@ -150,3 +150,23 @@ def test_cluster_survives_a_worker_that_dies(client, tmp_path):
     assert marker.read_text().count("attempt") == 2
     for cam, frame in zip(CAMERAS, frames):
         _same(frame, raster.render(SCENE, cam, W, H))
+
+
+@pytest.mark.slow
+def test_an_animation_and_the_cli_render_on_the_cluster(client, tmp_path):
+    import imageio.v3 as iio
+
+    from raster.cli import main
+
+    out = raster.animate(SCENE, CAMERAS[:3], W, H, tmp_path / "spin.gif", client=client)
+    frames = iio.imread(out, index=None)
+    for cam, got in zip(CAMERAS, frames):
+        np.testing.assert_array_equal(got, raster.render(SCENE, cam, W, H).color[..., :3])
+    trimesh = pytest.importorskip("trimesh")
+    ply = tmp_path / "box.ply"
+    trimesh.creation.box((1.0, 2.0, 0.5)).export(ply)
+    gif = tmp_path / "box.gif"
+    assert main(["render", str(ply), "--turntable", "3", "--size", "64x48", "-o", str(gif), "--quiet",
+                 "--scheduler", client.scheduler.address]) == 0
+    assert iio.imread(gif, index=None).shape == (3, 48, 64, 3)
+    assert client.status == "running"  # the CLI closed its own client, not this one
