@@ -2,6 +2,7 @@
 
     python -m bench.batch_pool                                  # 600 frames of 64x64, in-process and 2 processes
     python -m bench.batch_pool --frames 40 --size 512x512 --processes 2 4
+    python -m bench.batch_pool --processes --dask 2              # in-process against a local Dask cluster
 
 A lit 9k-triangle torus seen from ``--frames`` cameras around it.  The
 kernel variant is compiled (or loaded) before anything is timed; the pool's
@@ -32,6 +33,8 @@ def main(argv=None) -> None:
     parser.add_argument("--frames", type=int, default=600)
     parser.add_argument("--size", default="64x64")
     parser.add_argument("--processes", type=int, nargs="*", default=[2])
+    parser.add_argument("--dask", type=int, metavar="WORKERS", default=0,
+                        help="also on a local Dask cluster of WORKERS processes (its start-up timed apart)")
     args = parser.parse_args(argv)
     w, h = (int(v) for v in args.size.split("x"))
 
@@ -53,7 +56,26 @@ def main(argv=None) -> None:
         label = "in this process" if processes is None else f"{processes} processes"
         print(f"  {label:>16}: {wall:6.2f} s wall, {1000 * wall / args.frames:6.2f} ms/frame; "
               f"CPU {cpu:6.2f} s here + {children:6.2f} s in workers")
+    if args.dask:
+        _on_dask(args.dask, scene, cameras, w, h)
     print(f"load {os.getloadavg()[0]:.1f} at the end")
+
+
+def _on_dask(workers: int, scene, cameras, w: int, h: int) -> None:
+    import raster
+    from distributed import Client, LocalCluster
+
+    start = time.perf_counter()
+    with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                      silence_logs=50) as cluster, Client(cluster) as client:
+        started = time.perf_counter() - start
+        jobs = [(scene, cam) for cam in cameras]
+        for run in ("first", "second"):  # the first includes each worker's import and kernel loading
+            wall = time.perf_counter()
+            raster.render_many(jobs, w, h, client=client, progress=False)
+            wall = time.perf_counter() - wall
+            print(f"  {f'dask, {workers} workers':>16}: {wall:6.2f} s wall, {1000 * wall / len(jobs):6.2f} ms/frame "
+                  f"({run} batch; the cluster took {started:.1f} s to start)")
 
 
 if __name__ == "__main__":
