@@ -32,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import transform
+from . import lighting, transform
 from .scene import Camera, Light, Material, Mesh, Scene
 from .texture import Texture
 
@@ -201,7 +201,7 @@ def _by_material(mesh) -> list:
         raise ValueError(f"face_materials must hold one index in [0, {len(material.materials)}) per face "
                          f"({len(mesh.faces)}), got shape {per_face.shape}")
     trimesh = _trimesh()
-    normals = np.asarray(mesh.vertex_normals)
+    normals = _given_normals(mesh)
     uv = None if getattr(visual, "uv", None) is None else np.asarray(visual.uv)
     parts = []
     for k in np.unique(per_face):
@@ -210,7 +210,8 @@ def _by_material(mesh) -> list:
         part_visual = trimesh.visual.TextureVisuals(uv=None if uv is None else uv[used],
                                                     material=material.materials[k])
         parts.append(trimesh.Trimesh(np.asarray(mesh.vertices)[used], local.reshape(-1, 3),
-                                     vertex_normals=normals[used], visual=part_visual, process=False))
+                                     vertex_normals=None if normals is None else normals[used], visual=part_visual,
+                                     process=False))
     return parts
 
 
@@ -227,7 +228,7 @@ def mesh_from_trimesh(mesh, transform=None, textures: dict | None = None) -> Mes
     """
     positions = np.asarray(mesh.vertices, dtype=np.float64)
     faces = np.asarray(mesh.faces, dtype=np.int64)
-    normals = np.asarray(mesh.vertex_normals, dtype=np.float64) if len(faces) else None
+    normals = _given_normals(mesh)
     visual = getattr(mesh, "visual", None)
     kind = getattr(visual, "kind", None)
     colors = uvs = texture = None
@@ -236,6 +237,8 @@ def mesh_from_trimesh(mesh, transform=None, textures: dict | None = None) -> Mes
         colors = np.asarray(visual.vertex_colors, dtype=np.uint8)
     elif kind == "face":
         # One colour per triangle: each triangle gets its own corners (smooth normals kept).
+        if normals is None:
+            normals = lighting.vertex_normals(positions, faces, "angle")
         corner = faces.reshape(-1)
         positions, normals = positions[corner], normals[corner]
         colors = np.repeat(np.asarray(visual.face_colors, dtype=np.uint8), 3, axis=0)
@@ -249,6 +252,20 @@ def mesh_from_trimesh(mesh, transform=None, textures: dict | None = None) -> Mes
         colors = _color_attribute(visual, len(positions), base)
     return Mesh(positions, faces, colors=colors, transform=transform, normals=normals, material=material,
                 uvs=uvs, texture=texture)
+
+
+def _given_normals(mesh) -> np.ndarray | None:
+    """The mesh's own vertex normals (the file's, or set on it) if trimesh holds them, else None.
+
+    None lets ``raster.Mesh`` compute the angle-weighted average in NumPy
+    when a lit render needs it; asking trimesh would compute the same, but
+    without scipy trimesh falls back to a Python loop (seconds for 20k faces).
+    """
+    try:
+        held = "vertex_normals" in mesh._cache  # trimesh's cache: filled from the file or the setter only
+    except Exception:  # noqa: BLE001 - another trimesh layout: ask for the normals
+        held = True
+    return np.asarray(mesh.vertex_normals, dtype=np.float64) if held else None
 
 
 def _texture(image, cache: dict) -> Texture:

@@ -411,8 +411,11 @@ def test_ply_face_colours_stay_per_face(tmp_path):
                        colors=np.repeat(face_colors, 3, axis=0), normals=box.vertex_normals[corner])
     _assert_same(got, raster.render(raster.Scene([hand], lights=_default_lights()), cam, W, H, shading="flat"),
                  what="face colours")
-    # Averaged to the vertices (trimesh's vertex_colors of a face-coloured mesh) they would blend.
-    blended = raster.Mesh(box.vertices, box.faces, colors=box.visual.vertex_colors, normals=box.vertex_normals)
+    # Averaged to the vertices (as trimesh's vertex_colors of a face-coloured mesh are) they would blend.
+    total, count = np.zeros((len(box.vertices), 4)), np.zeros(len(box.vertices))
+    np.add.at(total, box.faces.reshape(-1), np.repeat(face_colors / 255.0, 3, axis=0))
+    np.add.at(count, box.faces.reshape(-1), 1)
+    blended = raster.Mesh(box.vertices, box.faces, colors=total / count[:, None], normals=box.vertex_normals)
     assert _differs(got, raster.render(raster.Scene([blended], lights=_default_lights()), cam, W, H, shading="flat"))
 
 
