@@ -22,6 +22,7 @@ ranges again because nothing may reach a kernel unchecked.
 
 from __future__ import annotations
 
+import threading
 from typing import NamedTuple
 
 import numpy as np
@@ -64,11 +65,19 @@ class _Workspace:
     """Setup's arrays kept from draw to draw and grown as needed.
 
     A fresh 100 MB per frame for a 1M-triangle mesh costs its page faults
-    again every frame; reusing the memory does not.  Draws run one at a time.
+    again every frame; reusing the memory does not.  Each thread has its own
+    arrays: two threads rendering at once (a Dask worker's threads) must not
+    grow or overwrite each other's while a kernel reads them.
     """
 
     def __init__(self):
-        self.arrays = {}
+        self._local = threading.local()
+
+    @property
+    def arrays(self) -> dict:
+        if not hasattr(self._local, "arrays"):
+            self._local.arrays = {}
+        return self._local.arrays
 
     def get(self, name, shape, dtype):
         arr = self.arrays.get(name)

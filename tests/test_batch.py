@@ -87,6 +87,18 @@ def test_an_error_in_a_job_names_the_job():
         assert "raised while rendering jobs[1]" in info.value.__notes__
 
 
+def test_renders_in_several_threads_at_once_equal_single_renders():
+    """A Dask worker runs tasks in threads: renders at once must not share setup's workspace (it crashed)."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    scenes = [SCENE, _torus(shift=0.4, colour=(0.2, 0.5, 0.9))]
+    jobs = [(scenes[i % 2], CAMERAS[i % len(CAMERAS)]) for i in range(24)]
+    with ThreadPoolExecutor(4) as pool:
+        frames = list(pool.map(lambda job: raster.render(job[0], job[1], W, H), jobs))
+    for (scene, cam), frame in zip(jobs, frames):
+        _same(frame, raster.render(scene, cam, W, H))
+
+
 @pytest.mark.slow
 def test_a_local_process_pool_gives_the_same_frames_in_order():
     jobs = [(SCENE, cam) for cam in CAMERAS] + [(_torus(shift=1.0), CAMERAS[0])]
