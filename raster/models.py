@@ -391,9 +391,13 @@ def _gltf_lights(scene) -> list[Light]:
     light list in ``scene.metadata["gltf_extensions"]`` and each node's
     extension on its graph edge, which is enough to place them.
     """
-    table = (scene.metadata.get("gltf_extensions") or {}).get("KHR_lights_punctual", {}).get("lights", [])
+    extensions = scene.metadata.get("gltf_extensions")
+    punctual = extensions.get("KHR_lights_punctual") if isinstance(extensions, dict) else None
+    table = punctual.get("lights") if isinstance(punctual, dict) else None
     if not table:
         return []
+    if not isinstance(table, list) or not all(isinstance(spec, dict) for spec in table):
+        raise ValueError("glTF KHR_lights_punctual lights must be a list of objects")
     lights = []
     for (_parent, node), data in scene.graph.transforms.edge_data.items():
         ext = ((data.get("metadata") or {}).get("gltf_extensions") or {}).get("KHR_lights_punctual")
@@ -418,7 +422,14 @@ def gltf_light(spec: dict, world_from_node: np.ndarray) -> Light:
     has no inner cone).  The light points down its node's -z.
     """
     kind = spec.get("type")
-    colour = np.asarray(spec.get("color", (1.0, 1.0, 1.0)), dtype=np.float64) * float(spec.get("intensity", 1.0))
+    try:
+        colour = np.asarray(spec.get("color", (1.0, 1.0, 1.0)), dtype=np.float64).reshape(3)
+        intensity = float(spec.get("intensity", 1.0))
+    except (TypeError, ValueError):
+        raise ValueError(f"glTF light color must be 3 numbers and intensity a number, got {spec!r}") from None
+    if not (np.isfinite(colour).all() and (colour >= 0).all() and np.isfinite(intensity) and intensity >= 0):
+        raise ValueError(f"glTF light color and intensity must be finite and non-negative, got {spec!r}")
+    colour = colour * intensity
     down_z = world_from_node[:3, :3] @ np.array([0.0, 0.0, -1.0])
     down_z = down_z / np.linalg.norm(down_z)
     if kind == "directional":

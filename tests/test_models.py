@@ -375,6 +375,18 @@ def test_gltf_spot_light_and_bad_index(tmp_path):
                                [{"name": "lamp", "extensions": {"KHR_lights_punctual": {"light": 3}}}])
     with pytest.raises(ValueError, match="light 3"):
         raster.load(bad)
+    malformed, _ = _gltf_with_lights(tmp_path, ["not a light"], [])
+    with pytest.raises(ValueError, match="list of objects"):
+        raster.load(malformed)
+    unknown, _ = _gltf_with_lights(tmp_path, [{"type": "area"}],
+                                   [{"name": "lamp", "extensions": {"KHR_lights_punctual": {"light": 0}}}])
+    with pytest.raises(ValueError, match="'area'"):
+        raster.load(unknown)
+    for spec in ({"type": "point", "color": "red"}, {"type": "point", "intensity": -1}):
+        odd, _ = _gltf_with_lights(tmp_path, [spec],
+                                   [{"name": "lamp", "extensions": {"KHR_lights_punctual": {"light": 0}}}])
+        with pytest.raises(ValueError, match="glTF light color"):
+            raster.load(odd)
 
 
 # ---------------------------------------------------------------------------
