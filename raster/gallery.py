@@ -164,6 +164,16 @@ def lights() -> np.ndarray:
                                shading="phong")]).image
 
 
+def antialias() -> np.ndarray:
+    """One sample per pixel against 16 (``render(..., samples=16)``), enlarged 2x so the edges show."""
+    from .demo import demo_camera, demo_scene
+
+    w, h = CELL[0] // 2, CELL[1] // 2
+    scene, cam = demo_scene(), demo_camera(w / h)
+    frames = [render(scene, cam, w, h, **options) for options in ({}, dict(samples=16, antialias="ssaa"))]
+    return frames_grid([np.repeat(np.repeat(f.color, 2, axis=0), 2, axis=1) for f in frames]).image
+
+
 def _gl_scene(GL, GLU, w, h):
     """A fixed-function GL program: one function that runs on raster.gl and on PyOpenGL alike."""
     GL.glClearColor(0.12, 0.12, 0.14, 1.0)
@@ -218,7 +228,7 @@ def gl() -> np.ndarray:
 
 
 GALLERY = {"shading": shading, "lights": lights, "textures": textures, "models": models, "outputs": outputs,
-           "gl": gl, "spin": spin}
+           "antialias": antialias, "gl": gl, "spin": spin}
 
 
 def main(argv=None) -> int:
