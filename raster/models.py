@@ -80,7 +80,9 @@ class Model(Scene):
         self.name = name
 
     def camera(self, aspect: float = 1.0) -> Camera:
-        """The file's camera at this aspect ratio, or ``Camera.framing`` of the whole model."""
+        """The file's camera at this aspect ratio (width / height), or ``Camera.framing`` of the whole model."""
+        if isinstance(aspect, bool) or not isinstance(aspect, (int, float, np.number)) or not 0 < aspect < np.inf:
+            raise ValueError(f"aspect must be a positive finite number, got {aspect!r}")
         if self.file_camera is None:
             return Camera.framing(self.bounds(), aspect=aspect)
         cam = self.file_camera

@@ -499,6 +499,9 @@ def test_bad_inputs(tmp_path):
         raster.load(points)
     with pytest.raises(ValueError, match="no triangles"):
         raster.render(trimesh.Scene(), width=8, height=8)
+    for aspect in (0, -1.0, float("nan"), "wide"):
+        with pytest.raises(ValueError, match="aspect"):
+            raster.load(trimesh.creation.box()).camera(aspect)
     with pytest.raises(TypeError, match="model must be"):
         models.load_model(42)
     with pytest.raises(TypeError, match="scene must be"):
