@@ -181,7 +181,10 @@ def _scene_meshes(scene) -> list[Mesh]:
         world_from_node, geom_name = scene.graph[node]
         geom = scene.geometry.get(geom_name)
         if isinstance(geom, trimesh.Trimesh) and len(geom.faces):
-            meshes.extend(mesh_from_trimesh(part, world_from_node, textures) for part in _by_material(geom))
+            try:
+                meshes.extend(mesh_from_trimesh(part, world_from_node, textures) for part in _by_material(geom))
+            except ValueError as exc:
+                raise ValueError(f"model node {node!r} (geometry {geom_name!r}): {exc}") from exc
     return meshes
 
 

@@ -499,6 +499,9 @@ def test_bad_inputs(tmp_path):
         raster.load(points)
     with pytest.raises(ValueError, match="no triangles"):
         raster.render(trimesh.Scene(), width=8, height=8)
+    broken = trimesh.Trimesh([[0, 0, 0], [1, 0, 0], [np.nan, 1, 0]], [[0, 1, 2]], process=False)
+    with pytest.raises(ValueError, match="node 'lid'.*positions row 2 is not finite"):
+        raster.load(trimesh.Scene({"lid": broken}))
     for aspect in (0, -1.0, float("nan"), "wide"):
         with pytest.raises(ValueError, match="aspect"):
             raster.load(trimesh.creation.box()).camera(aspect)
