@@ -108,6 +108,16 @@ def test_obj_texture_is_upright(textured_obj):
     assert (c[bottom, right] > 100).all()
 
 
+def test_a_model_pickles(textured_obj):
+    import pickle
+
+    model = raster.load(textured_obj)
+    again = pickle.loads(pickle.dumps(model))
+    cam = _camera(eye=(0.0, 0.0, 3.0))
+    _assert_same(raster.render(again, cam, W, H), raster.render(model, cam, W, H), what="pickled")
+    assert again.file_camera is None and not again.file_lights and len(again) == 1
+
+
 def test_obj_material_is_mapped():
     model = raster.load(trimesh.Trimesh(QUAD_POS, QUAD_TRIS, visual=TextureVisuals(
         uv=QUAD_UV, material=SimpleMaterial(diffuse=(255, 0, 0, 255), ambient=(0, 51, 0, 255),
