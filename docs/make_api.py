@@ -91,7 +91,8 @@ def entry(name: str) -> str:
         for sub in _module_names(obj):
             value = getattr(obj, sub)
             if callable(value):
-                lines.append(f"- `{name}.{sub}{_signature(value)}`" + (f": {_first_paragraph(value)}" if value.__doc__ else ""))
+                doc = f": {_first_paragraph(value)}" if value.__doc__ else ""
+                lines.append(f"- `{name}.{sub}{_signature(value)}`{doc}")
             else:
                 lines.append(f"- `{name}.{sub}`")
     elif inspect.isclass(obj):

@@ -115,14 +115,15 @@ def _name_job(exc: BaseException, i: int) -> BaseException:
     return exc
 
 
-def _windowed(submit, tasks, window: int):
+def _windowed(submit, tasks, window: int, first: int = 0):
     """Submit ``tasks`` through ``submit``, at most ``window`` in flight, and yield results in order.
 
     The window bounds how many finished frames wait in memory for an earlier
-    one, while keeping every worker busy.
+    one, while keeping every worker busy.  ``first`` is the job number of
+    ``tasks[0]`` (for ``submit`` and error notes).
     """
     pending = deque()
-    todo = iter(enumerate(tasks))
+    todo = iter(enumerate(tasks, start=first))
     try:
         for i, task in todo:
             pending.append((i, submit(i, task)))
@@ -187,7 +188,7 @@ def _in_pool(tasks, processes: int):
     if not tasks:
         return
     # The first frame here: its kernel variant is compiled once, the workers load it from disk.
-    yield render_job(*tasks[0])
+    yield from _here(tasks[:1])
     if len(tasks) == 1:
         return
     scenes, where = _unique(tasks)
@@ -195,9 +196,9 @@ def _in_pool(tasks, processes: int):
     with ProcessPoolExecutor(processes, mp_context=multiprocessing.get_context("spawn"),
                              initializer=_pool_init, initargs=(threads, scenes)) as pool:
         def submit(i, task):
-            return pool.submit(_pool_render, where[i + 1], *task[1:])
+            return pool.submit(_pool_render, where[i], *task[1:])
 
-        yield from _windowed(submit, tasks[1:], 4 * processes)
+        yield from _windowed(submit, tasks[1:], 4 * processes, first=1)
 
 
 # --- a Dask distributed cluster ----------------------------------------------

@@ -54,8 +54,8 @@ def textures() -> np.ndarray:
     """The die on a cube (an atlas), a checkered sphere and a checkered floor to the horizon, trilinear."""
     w, h = CELL
     pos, tris, normals, uvs = texmap.die_cube()
-    die = Mesh(pos, tris, normals=normals, uvs=uvs, texture=Texture(texmap.die_texture(64), min_filter="linear_mipmap_linear",
-                                                                    mag_filter="linear"),
+    atlas = Texture(texmap.die_texture(64), min_filter="linear_mipmap_linear", mag_filter="linear")
+    die = Mesh(pos, tris, normals=normals, uvs=uvs, texture=atlas,
                transform=transform.rotate(-30.0, 0.0, 1.0, 0.0) @ transform.translate(-0.5, -0.5, -0.5))
     checker = np.kron((np.indices((8, 8)).sum(axis=0) % 2), np.ones((16, 16)))
     rgb = np.where(checker[..., None] > 0, [230, 80, 50, 255], [245, 235, 215, 255]).astype(np.uint8)

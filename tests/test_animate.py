@@ -24,7 +24,8 @@ def _eye(camera) -> np.ndarray:
 def _scene():
     """A grey Phong-lit torus, off the origin: few enough grey levels for a GIF to hold them exactly."""
     pos, tris, normals = shapes.torus(1.0, 0.35, 32, 16)
-    torus = raster.Mesh(pos, tris, normals=normals, transform=raster.translate(0.5, 0.2, -0.3) @ raster.rotate(30, 1, 0, 0))
+    placed = raster.translate(0.5, 0.2, -0.3) @ raster.rotate(30, 1, 0, 0)
+    torus = raster.Mesh(pos, tris, normals=normals, transform=placed)
     return raster.Scene([torus], lights=[raster.Light(position=(0.3, 1.0, 0.6, 0.0))])
 
 
@@ -180,7 +181,8 @@ def test_mp4_reads_back_with_the_frames_of_render(tmp_path):
 
 def test_mp4_without_imageio_ffmpeg_says_what_to_install_before_rendering(tmp_path, monkeypatch):
     real = importlib.util.find_spec
-    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a))
+    monkeypatch.setattr(importlib.util, "find_spec",
+                        lambda name, *a: None if name == "imageio_ffmpeg" else real(name, *a))
     rendered = []
     monkeypatch.setattr("raster.batch.render", lambda *a, **k: rendered.append(1))
     with pytest.raises(ModuleNotFoundError, match=r"raster\[video\]"):

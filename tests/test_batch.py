@@ -1,4 +1,4 @@
-"""Many frames at once (raster.batch): order, equality with single renders, a local pool, a Dask cluster that loses a task."""
+"""Many frames at once (raster.batch): order, equality with single renders, a local pool, a Dask cluster losing a task."""
 
 import sys
 
@@ -105,6 +105,12 @@ def test_a_local_process_pool_gives_the_same_frames_in_order():
     frames = raster.render_many(jobs, W, H, processes=2)
     for (scene, cam), frame in zip(jobs, frames):
         _same(frame, raster.render(scene, cam, W, H))
+    # A job that fails in a worker is named by its place in the batch.
+    with pytest.raises(ValueError, match="depth_func") as info:
+        raster.render_many(jobs[:2] + [raster.Job(SCENE, CAMERAS[0], options=dict(depth_func="nosuch"))], W, H,
+                           processes=2)
+    if sys.version_info >= (3, 11):
+        assert "raised while rendering jobs[2]" in info.value.__notes__
 
 
 # --- a Dask distributed cluster ----------------------------------------------------
