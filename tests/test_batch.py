@@ -55,6 +55,25 @@ def test_jobs_set_their_own_size_options_and_scene_or_are_framed_automatically()
     _same(frames[3], raster.render(other, CAMERAS[2], W, H, **bg))
 
 
+@pytest.fixture(scope="module")
+def model_paths(tmp_path_factory):
+    """Two small model files (a PLY box with vertex colours, an STL sphere) made by trimesh."""
+    trimesh = pytest.importorskip("trimesh")
+    folder = tmp_path_factory.mktemp("models")
+    box = trimesh.creation.box((1.0, 2.0, 0.5))
+    box.visual.vertex_colors = np.tile([200, 80, 40, 255], (len(box.vertices), 1)).astype(np.uint8)
+    box.export(folder / "box.ply")
+    trimesh.creation.icosphere(2, 1.0).export(folder / "ball.stl")
+    return [str(folder / "box.ply"), str(folder / "ball.stl")]
+
+
+def test_many_models_by_path_each_loaded_where_it_renders(model_paths):
+    frames = raster.render_many(model_paths, W, H, shading="phong")
+    for path, frame in zip(model_paths, frames):
+        _same(frame, raster.render(path, None, W, H, shading="phong"))
+    assert (frames[0].color != frames[1].color).any()
+
+
 def test_iter_frames_yields_lazily():
     frames = raster.iter_frames([(SCENE, cam) for cam in CAMERAS], W, H)
     _same(next(frames), raster.render(SCENE, CAMERAS[0], W, H))
@@ -188,3 +207,10 @@ def test_an_animation_and_the_cli_render_on_the_cluster(client, tmp_path):
                  "--scheduler", client.scheduler.address]) == 0
     assert iio.imread(gif, index=None).shape == (3, 48, 64, 3)
     assert client.status == "running"  # the CLI closed its own client, not this one
+
+
+@pytest.mark.slow
+def test_cluster_renders_models_by_path(client, model_paths):
+    frames = raster.render_many(model_paths, W, H, client=client)
+    for path, frame in zip(model_paths, frames):
+        _same(frame, raster.render(path, None, W, H))
