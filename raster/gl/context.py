@@ -33,6 +33,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from kernels import matrix as matrix_kernel
+
 from .. import lighting as lowering
 from .. import pipeline
 from ..framebuffer import Framebuffer
@@ -110,11 +112,14 @@ class ClientArray:
     gl_type: int
     stride: int  # in bytes, as given (0: tightly packed)
     data: np.ndarray  # the caller's array (a view when its dtype matched), 1-D
+    snapshot: tuple | None = None  # (count, the array's bytes, converted rows): raster.gl.geometry._snapshot
 
 
-@dataclass
+@dataclass(slots=True)
 class _Segment:
-    eye_from_object: np.ndarray  # (4, 4) float64
+    # Arrays are the context's own and may be shared between segments (raster.gl.geometry keeps
+    # one read-only copy of a client array while its contents stay the same); never written to.
+    eye_from_object: np.ndarray  # (4, 4) float64, the stack's own matrix (never changed in place)
     positions: np.ndarray  # (N, 4) float64, object space
     colors: np.ndarray | None  # (N, 4) float32, not yet clamped (the context's own copy), or None
     color: tuple  # the constant colour when ``colors`` is None (clamped unless lit)
@@ -203,6 +208,11 @@ class Context:
         self._batch_key = None
         self._batch_state: DrawState | None = None
         self._segments: list[_Segment] = []
+        # Bumped by every GL call that may change what _draw_key reads (raster.gl.entry); with
+        # the identity of the matrices it reads, it lets submit reuse the last key.
+        self.state_serial = 0
+        self._key_cache = None  # (serial, projection, texture matrix, modelview or None, lit, key)
+        self._finite_positions = None  # the last positions array found all finite
 
     # -- being current --------------------------------------------------------
 
@@ -261,13 +271,15 @@ class Context:
         return self.stacks[c.GL_PROJECTION][-1]
 
     def set_matrix(self, m: np.ndarray) -> None:
-        self.stack[-1] = m
+        """Replace the top of the current stack (C-order float64, as kernels.matrix takes it)."""
+        self.stack[-1] = np.ascontiguousarray(m, dtype=np.float64)
 
     # -- drawing -----------------------------------------------------------------------
 
     def lighting_changed(self) -> None:
         """Forget the cached lighting key: some lighting state changed."""
         self._lighting_key = None
+        self.state_serial += 1
 
     @property
     def lit(self) -> bool:
@@ -296,6 +308,31 @@ class Context:
                 "(see docs/gl.md for the supported subset)"
             )
 
+    def _current_key(self, lit: bool):
+        """The draw key, or None when the state draws nothing at all; checked once per state.
+
+        Reused while no GL call that may change draw state was made (``state_serial``) and
+        the projection, texture matrix and (when texgen reads it) modelview on top of their
+        stacks are the same objects: matrices are replaced, never changed in place.
+        """
+        stacks = self.stacks
+        projection, texture_matrix = stacks[c.GL_PROJECTION][-1], stacks[c.GL_TEXTURE][-1]
+        cache = self._key_cache
+        if (cache is not None and cache[0] == self.state_serial and cache[1] is projection
+                and cache[2] is texture_matrix and cache[4] == lit
+                and (cache[3] is None or cache[3] is stacks[c.GL_MODELVIEW][-1])):
+            return cache[5]
+        self._check_implemented()
+        key = self._draw_key(lit)
+        if (self.viewport[2] == 0 or self.viewport[3] == 0  # a viewport without area draws nothing
+                or (self.enabled[c.GL_SCISSOR_TEST] and (self.scissor_box[2] == 0 or self.scissor_box[3] == 0))
+                or not np.isfinite(projection).all()):  # every vertex non-finite in clip space: dropped
+            key = None
+        texgen_mv = key is not None and key[-1] is not None and key[-1][3] is not None
+        mv = stacks[c.GL_MODELVIEW][-1] if texgen_mv else None
+        self._key_cache = (self.state_serial, projection, texture_matrix, mv, lit, key)
+        return key
+
     def submit(self, positions: np.ndarray, triangles: np.ndarray, colors, normals=None, *,
                unlit: bool = False, texcoords=None) -> None:
         """Queue one draw.
@@ -311,38 +348,36 @@ class Context:
         ``unlit`` draws without lighting whatever GL_LIGHTING says (colours
         lit already, see raster.gl.geometry's per-vertex materials).
         """
-        self._check_implemented()
-        # Primitives with a non-finite vertex are dropped, as Mesa drops them.
-        bad = ~np.isfinite(positions).all(axis=1)
-        if bad.any() and len(triangles):
-            triangles = triangles[~bad[triangles].any(axis=1)]
-        if len(triangles) == 0:
-            return
-        if self.viewport[2] == 0 or self.viewport[3] == 0:
-            return  # a viewport without area draws nothing
-        if self.enabled[c.GL_SCISSOR_TEST] and (self.scissor_box[2] == 0 or self.scissor_box[3] == 0):
-            return
-        mv = self.modelview
-        if not (np.isfinite(mv).all() and np.isfinite(self.projection).all()):
-            return  # every vertex would be non-finite in clip space: dropped
         lit = self.enabled[c.GL_LIGHTING] and not unlit
-        key = self._draw_key(lit)
-        if key != self._batch_key:
+        key = self._current_key(lit)
+        # Primitives with a non-finite vertex are dropped, as Mesa drops them.
+        if positions is not self._finite_positions:
+            bad = ~np.isfinite(positions).all(axis=1)
+            if bad.any():
+                if len(triangles):
+                    triangles = triangles[~bad[triangles].any(axis=1)]
+            elif not positions.flags.writeable:  # a snapshot that cannot change: remember it
+                self._finite_positions = positions
+        if len(triangles) == 0 or key is None:
+            return
+        # A non-finite modelview draws nothing either: flush drops those segments.
+        mv = self.modelview
+        if key is not self._batch_key and key != self._batch_key:
             self.flush()
             self._batch_key = key
             self._batch_state = self._draw_state(lit)
         if not lit:
             if isinstance(colors, tuple):
-                seg = _Segment(mv.copy(), positions, None, _clamp_color(colors), triangles)
+                seg = _Segment(mv, positions, None, _clamp_color(colors), triangles)
             else:  # clamped at flush, over the whole batch at once
-                seg = _Segment(mv.copy(), positions, colors, None, triangles)
+                seg = _Segment(mv, positions, colors, None, triangles)
         else:
             if not self.enabled[c.GL_COLOR_MATERIAL]:
                 colors = (1.0, 1.0, 1.0, 1.0)  # lighting ignores the colour without colour material
             if isinstance(colors, tuple):
-                seg = _Segment(mv.copy(), positions, None, _nan_to_one(colors), triangles)
+                seg = _Segment(mv, positions, None, _nan_to_one(colors), triangles)
             else:
-                seg = _Segment(mv.copy(), positions, colors, None, triangles)
+                seg = _Segment(mv, positions, colors, None, triangles)
         if lit or (key[-1] is not None and texstate.sphere_mapped(self)):
             if normals is None:
                 normals = self.normal
@@ -387,16 +422,32 @@ class Context:
         self._batch_key = None
         self._batch_state = None
 
+        segments, eye_from_object = _finite_segments(segments)
+        if not segments:
+            return
         lit = state.lighting
-        first = segments[0].eye_from_object
-        one_modelview = all(np.array_equal(s.eye_from_object, first) for s in segments[1:])
+        one_modelview = eye_from_object.ndim == 2
+        counts = np.fromiter((len(s.positions) for s in segments), dtype=np.int64, count=len(segments))
+        # One mesh drawn many times (a cube per object): the same arrays in every segment.
+        first = segments[0]
+        instanced = len(segments) > 1 and all(
+            s.positions is first.positions and s.triangles is first.triangles and s.colors is first.colors
+            for s in segments)
         if one_modelview:
-            state.eye_from_object = first
-            positions = [s.positions for s in segments]
+            state.eye_from_object = eye_from_object
+            positions = first.positions if len(segments) == 1 else np.concatenate([s.positions for s in segments])
         else:
-            # Different modelviews in one batch: to eye space here, in float64.
-            positions = [s.positions @ s.eye_from_object.T for s in segments]
-        positions = positions[0] if len(positions) == 1 else np.concatenate(positions)
+            # Different modelviews in one batch: to eye space here, in float64, with the
+            # pipeline's own arithmetic (kernels.vertex.transform's eye step).
+            positions = np.empty((int(counts.sum()), 4))
+            if instanced:
+                matrix_kernel.eye_instances(np.ascontiguousarray(first.positions, dtype=np.float64),
+                                            eye_from_object, positions)
+            else:
+                which = np.repeat(np.arange(len(segments), dtype=np.int64), counts)
+                matrix_kernel.eye_positions(np.ascontiguousarray(np.concatenate([s.positions for s in segments]),
+                                                                 dtype=np.float64),
+                                            which, eye_from_object, positions)
 
         normals = None
         if lit is not None:
@@ -409,26 +460,35 @@ class Context:
                 normals = _eye_normals(segments, lit.normals)
                 lit.normals = "as_given"  # done here, per segment
 
-        offsets = np.cumsum([0] + [len(s.positions) for s in segments[:-1]])
+        # Each segment's triangles index its own vertices: shifted by where those start.
         if len(segments) == 1:
-            triangles = segments[0].triangles
+            triangles = first.triangles
+        elif instanced:
+            shift = np.arange(0, len(positions), len(first.positions), dtype=np.int64)
+            triangles = (first.triangles[None, :, :] + shift[:, None, None]).reshape(-1, 3)
         else:
-            triangles = np.concatenate([s.triangles + o for s, o in zip(segments, offsets)])
+            starts = np.cumsum(counts) - counts
+            tri_counts = np.fromiter((len(s.triangles) for s in segments), dtype=np.int64, count=len(segments))
+            triangles = (np.concatenate([s.triangles for s in segments])
+                         + np.repeat(starts, tri_counts)[:, None])
 
         colors = None
         if all(s.colors is None for s in segments) and len({s.color for s in segments}) == 1:
-            state.color = segments[0].color
+            state.color = first.color
         else:
-            parts = []
-            for s in segments:
-                if s.colors is None:
-                    parts.append(np.broadcast_to(np.asarray(s.color, np.float32), (len(s.positions), 4)))
-                else:
-                    parts.append(s.colors)
-            colors = np.concatenate(parts) if len(parts) > 1 else parts[0]
             # GL clamps colours for rasterization, but a colour that colour material
             # takes into the lighting equation enters it unclamped.
-            colors = _clamp_colors(colors) if lit is None else _nan_to_one_array(colors)
+            prepare = _clamp_colors if lit is None else _nan_to_one_array
+            if instanced and first.colors is not None:  # prepared once, then repeated
+                colors = np.tile(prepare(first.colors), (len(segments), 1))
+            else:
+                parts = []
+                for s in segments:
+                    if s.colors is None:
+                        parts.append(np.broadcast_to(np.asarray(s.color, np.float32), (len(s.positions), 4)))
+                    else:
+                        parts.append(s.colors)
+                colors = prepare(np.concatenate(parts) if len(parts) > 1 else parts[0])
 
         texcoords = None
         tex = state.texture
@@ -449,8 +509,10 @@ class Context:
 
         self.pipeline_draws += 1
         self.segments_drawn += len(segments)
-        positions = np.ascontiguousarray(positions)
-        triangles = np.ascontiguousarray(triangles, dtype=np.int64)
+        # Writeable copies of shared read-only snapshots (a one-segment batch): the kernels are
+        # compiled for writeable arrays, and a read-only one would compile another variant.
+        positions = _writeable(np.ascontiguousarray(positions))
+        triangles = _writeable(np.ascontiguousarray(triangles, dtype=np.int64))
         if tex is not None:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals,
                           texcoords=texcoords)
@@ -458,6 +520,28 @@ class Context:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors)
         else:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals)
+
+
+def _writeable(a: np.ndarray) -> np.ndarray:
+    return a if a.flags.writeable else a.copy()
+
+
+def _finite_segments(segments: list):
+    """The segments whose modelview is finite (the others draw nothing), and their modelview:
+    one (4, 4) matrix when they share it, else (S, 4, 4) one per segment."""
+    first = segments[0].eye_from_object
+    if all(s.eye_from_object is first for s in segments):  # pushed and popped, or never changed
+        return (segments, first) if np.isfinite(first).all() else ([], first)
+    mats = np.stack([s.eye_from_object for s in segments])
+    finite = np.isfinite(mats).all(axis=(1, 2))
+    if not finite.all():
+        segments = [s for s, ok in zip(segments, finite.tolist()) if ok]
+        if not segments:
+            return segments, first
+        mats = np.ascontiguousarray(mats[finite])
+    if (mats == mats[0]).all():
+        return segments, mats[0]
+    return segments, mats
 
 
 def _object_normals(s: _Segment) -> np.ndarray:

@@ -13,6 +13,13 @@
    between ``glBegin`` and ``glEnd`` (PyOpenGL's checker is off there, so the
    error surfaces at ``glEnd``) and after GLU calls (``check=False``: PyOpenGL
    does not check them, so an error they record surfaces at the next GL call).
+
+Every call also counts as a possible change of the state a queued draw
+depends on (``ctx.state_serial`` goes up), so the context can reuse its
+draw key while nothing but matrices and draws happened; entry points that
+change neither the key's state nor anything it reads say so with
+``keeps_draw_state=True`` (the matrix calls, whose effect the context sees
+by the identity of the matrices on top; the draw calls).
 """
 
 from __future__ import annotations
@@ -51,14 +58,18 @@ def raise_pending(ctx, operation, args, result=None):
                       pyArgs=args, cArgs=args)
 
 
-def gl_function(*, in_begin: bool = False, check: bool = True, name: str | None = None):
+def gl_function(*, in_begin: bool = False, check: bool = True, name: str | None = None,
+                keeps_draw_state: bool = False):
     """Make ``impl(ctx, *args)`` a GL entry point (see the module docstring)."""
+    bump = not keeps_draw_state
 
     def deco(impl):
         def wrapper(*args, **kwargs):
             ctx = _context._current
             if ctx is None:
                 raise NoContext(f"{wrapper.__name__}: no raster.gl context is current")
+            if bump:
+                ctx.state_serial += 1
             if ctx.in_begin and not in_begin:
                 ctx.record(GL_INVALID_OPERATION)
                 result = None

@@ -553,49 +553,99 @@ def _rows(spec: ClientArray, count: int) -> np.ndarray:
     return np.ndarray((count, spec.size), dtype=data.dtype, buffer=data, strides=(stride, item))
 
 
+# Client arrays up to this size are kept converted while their bytes stay the same: a scene
+# that draws one small mesh many times (a cube per object) converts it once, and a draw costs
+# a comparison of the caller's bytes instead of a conversion.  Larger arrays are converted
+# at each draw (a copy either way).
+SNAPSHOT_BYTES = 1 << 16
+
+
+def _snapshot(spec: ClientArray, count: int, convert) -> np.ndarray:
+    """``convert(rows 0..count-1)`` as a read-only array, reused while the array's bytes are unchanged.
+
+    GL reads client arrays when the draw is made; the draw is deferred, so it keeps a copy
+    (the result of ``convert`` must not share the caller's memory).
+    """
+    data = spec.data
+    if data.nbytes > SNAPSHOT_BYTES:
+        return convert(_rows(spec, count))
+    raw = data.tobytes()
+    kept = spec.snapshot
+    if kept is not None and kept[0] == count and kept[1] == raw:
+        return kept[2]
+    out = convert(_rows(spec, count))
+    out.flags.writeable = False
+    spec.snapshot = (count, raw, out)
+    return out
+
+
+def _positions(rows: np.ndarray) -> np.ndarray:
+    """(count, 4) float64 homogeneous positions of 2-, 3- or 4-component rows (GL's z = 0, w = 1)."""
+    count, size = rows.shape
+    if size == 4:
+        return rows.astype(np.float64)
+    positions = np.empty((count, 4), dtype=np.float64)
+    positions[:, :size] = rows
+    positions[:, size:] = (0.0, 1.0)[size - 2:]
+    return positions
+
+
+def _color_converter(scale: float):
+    def convert(rows: np.ndarray) -> np.ndarray:
+        """(count, 4) float32 colours normalised to [0, 1] (alpha 1 for 3 components)."""
+        if rows.shape[1] == 4 and scale == 1.0:
+            return rows.astype(np.float32)
+        colors = np.empty((len(rows), 4), dtype=np.float32)
+        colors[:, 3] = 1.0
+        np.multiply(rows, np.float32(1.0 / scale), out=colors[:, : rows.shape[1]], casting="unsafe")
+        return colors
+
+    return convert
+
+
+def _normal_converter(scale):
+    def convert(rows: np.ndarray) -> np.ndarray:
+        normals = rows.astype(np.float64)
+        return normals if scale is None else np.maximum(normals / scale, -1.0)
+
+    return convert
+
+
+_COLOR_CONVERTERS = {t: _color_converter(scale) for t, (_, scale) in _COLOR_TYPES.items()}
+_NORMAL_CONVERTERS = {t: _normal_converter(scale) for t, (_, scale) in _NORMAL_TYPES.items()}
+
+
+def _texcoords(rows: np.ndarray) -> np.ndarray:
+    texcoords = np.zeros((len(rows), 4), dtype=np.float64)
+    texcoords[:, 3] = 1.0
+    texcoords[:, : rows.shape[1]] = rows
+    return texcoords
+
+
 def _arrays_draw(ctx, mode, count, triangles):
     """Fetch the enabled arrays for vertices 0..count-1 and queue ``triangles`` into them."""
     spec = ctx.arrays.get(c.GL_VERTEX_ARRAY)
-    if not ctx.client_enabled[c.GL_VERTEX_ARRAY] or spec is None or len(triangles) == 0:
+    enabled = ctx.client_enabled
+    if not enabled[c.GL_VERTEX_ARRAY] or spec is None or len(triangles) == 0:
         return  # nothing to draw (Mesa draws nothing without a vertex array, and no error)
-    # Copies: the draw is deferred, and GL reads the arrays at the call.
-    rows = _rows(spec, count)
-    if spec.size == 4:
-        positions = rows.astype(np.float64)
-    else:
-        positions = np.empty((count, 4), dtype=np.float64)
-        positions[:, : spec.size] = rows
-        positions[:, spec.size:] = (0.0, 1.0)[spec.size - 2:]
+    positions = _snapshot(spec, count, _positions)
     colors = ctx.color
     cspec = ctx.arrays.get(c.GL_COLOR_ARRAY)
-    if ctx.client_enabled[c.GL_COLOR_ARRAY] and cspec is not None:
-        crows = _rows(cspec, count)
-        scale = _COLOR_TYPES[cspec.gl_type][1]
-        if cspec.size == 4 and scale == 1.0:
-            colors = crows.astype(np.float32)
-        else:
-            colors = np.empty((count, 4), dtype=np.float32)
-            colors[:, 3] = 1.0
-            np.multiply(crows, np.float32(1.0 / scale), out=colors[:, : cspec.size], casting="unsafe")
+    if enabled[c.GL_COLOR_ARRAY] and cspec is not None:
+        colors = _snapshot(cspec, count, _COLOR_CONVERTERS[cspec.gl_type])
     normals = None
     nspec = ctx.arrays.get(c.GL_NORMAL_ARRAY)
     textured = ctx.enabled[c.GL_TEXTURE_2D]
-    if (ctx.lit or textured) and ctx.client_enabled[c.GL_NORMAL_ARRAY] and nspec is not None:
-        normals = _rows(nspec, count).astype(np.float64)
-        scale = _NORMAL_TYPES[nspec.gl_type][1]
-        if scale is not None:
-            normals = np.maximum(normals / scale, -1.0)
+    if (ctx.lit or textured) and enabled[c.GL_NORMAL_ARRAY] and nspec is not None:
+        normals = _snapshot(nspec, count, _NORMAL_CONVERTERS[nspec.gl_type])
     texcoords = None
     tspec = ctx.arrays.get(c.GL_TEXTURE_COORD_ARRAY)
-    if textured and ctx.client_enabled[c.GL_TEXTURE_COORD_ARRAY] and tspec is not None:
-        trows = _rows(tspec, count)
-        texcoords = np.zeros((count, 4), dtype=np.float64)
-        texcoords[:, 3] = 1.0
-        texcoords[:, : tspec.size] = trows
+    if textured and enabled[c.GL_TEXTURE_COORD_ARRAY] and tspec is not None:
+        texcoords = _snapshot(tspec, count, _texcoords)
     ctx.submit(positions, triangles, colors, normals, texcoords=texcoords)
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glDrawArrays(ctx, mode, first, count):
     mode, first, count = _mode(mode), enum(first), enum(count)
     non_negative(first, count)
@@ -608,25 +658,58 @@ def glDrawArrays(ctx, mode, first, count):
 _INDEX_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_UNSIGNED_SHORT: np.uint16, c.GL_UNSIGNED_INT: np.uint32}
 
 
+# Index lists of up to this many indices are lowered to triangles once per distinct contents.
+ELEMENTS_CACHED = 4096
+_elements: dict = {}
+
+
+def _element_triangles(mode: int, count: int, idx: np.ndarray):
+    """(triangles (M, 3) int64 into the vertex arrays, vertices read) for the first ``count`` indices."""
+    idx = idx[:count].astype(np.int64)
+    # Indexed quads take the same diagonal whatever the shade model (assembly.quad_split).
+    tris = idx[assembly.triangles(mode, count, assembly.quad_split(indexed=True, flat=False))]
+    return tris, (int(idx.max()) + 1 if len(tris) else 0)
+
+
+# (mode, index type) -> index dtype for every valid pair: one lookup validates both.
+_ELEMENT_CALLS = {(m, t): np.dtype(d) for m in assembly.TRIANGLE_MODES for t, d in _INDEX_TYPES.items()}
+
+
 def _draw_elements(ctx, mode, count, gl_type, indices):
-    mode, count = _mode(mode), enum(count)
-    dtype = _INDEX_TYPES[lookup(_INDEX_TYPES, gl_type)]
+    dtype = _ELEMENT_CALLS.get((mode, gl_type)) if type(mode) is int and type(gl_type) is int else None
+    if dtype is None:  # not the plain case: validate one by one, for GL's error or the right exception
+        mode = _mode(mode)
+        dtype = np.dtype(_INDEX_TYPES[lookup(_INDEX_TYPES, gl_type)])
+    count = enum(count)
     non_negative(count)
     if count == 0:
         return
     if indices is None or isinstance(indices, int):
         raise TypeError("raster.gl has no element buffers: pass the indices themselves")
-    idx = np.ravel(np.asarray(indices, dtype=dtype))
+    if type(indices) is np.ndarray and indices.dtype == dtype:
+        idx = indices.ravel()
+    else:
+        idx = np.ravel(np.asarray(indices, dtype=dtype))
     if idx.size < count:
         raise Invalid(c.GL_INVALID_OPERATION)  # would read past the index array
-    idx = idx[:count].astype(np.int64)
-    tris = idx[assembly.triangles(mode, count, _quad_diagonal(ctx, indexed=True))]
+    if count <= ELEMENTS_CACHED:
+        key = (mode, count, idx.dtype.char, (idx if idx.size == count else idx[:count]).tobytes())
+        found = _elements.get(key)
+        if found is None:
+            if len(_elements) >= 256:
+                _elements.clear()
+            tris, n = _element_triangles(mode, count, idx)
+            tris.flags.writeable = False
+            found = _elements[key] = (tris, n)
+        tris, n = found
+    else:
+        tris, n = _element_triangles(mode, count, idx)
     if len(tris) == 0:
         return
-    _arrays_draw(ctx, mode, int(idx.max()) + 1, tris)
+    _arrays_draw(ctx, mode, n, tris)
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glDrawElements(ctx, mode, count, type, indices):
     _draw_elements(ctx, mode, count, type, indices)
 

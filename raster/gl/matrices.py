@@ -19,18 +19,25 @@ ortho box whose matrix overflows (a matrix of NaN); either draws nothing.
 
 glTranslate, glScale and glRotate are the calls a scene makes per object,
 so they are applied here in closed form (a column update, a column scale,
-GL's rotation matrix) rather than through ``raster.transform``, whose
-argument checks cost tens of microseconds a call and refuse the
+GL's rotation matrix) by the small serial kernels of ``kernels.matrix``
+(one call of about 0.3 us each) rather than through ``raster.transform``,
+whose argument checks cost tens of microseconds a call and refuse the
 non-finite values GL accepts; ``tests/test_gl_state.py`` checks them
 against ``raster.transform``.
+
+A stacked matrix is never changed in place: every call puts a new array on
+top, so glPushMatrix shares the matrix below instead of copying it, and a
+queued draw keeps the modelview it was given by reference.
 """
 
 from __future__ import annotations
 
-import contextlib
 import math
+import struct
 
 import numpy as np
+
+from kernels import matrix as matrix_kernel
 
 from .. import transform
 from . import constants as c
@@ -55,8 +62,17 @@ def _safely(build, *args) -> np.ndarray:
         return _NAN.copy()
 
 
+_F32X3 = struct.Struct("3f")
+_F32X4 = struct.Struct("4f")
+
+
 def _f32(values):
-    return np.array(values, dtype=np.float32).tolist()
+    """Rounded to float32 as the C calls' GLfloat arguments are (the same rounding as NumPy's)."""
+    packer = _F32X3 if len(values) == 3 else _F32X4
+    try:
+        return packer.unpack(packer.pack(*values))
+    except (struct.error, OverflowError):  # not a Python number, or beyond float32's range
+        return np.array(values, dtype=np.float32).tolist()
 
 
 def _matrix_arg(m, dtype) -> np.ndarray:
@@ -76,45 +92,45 @@ def _multiply(ctx, m: np.ndarray) -> None:
             ctx.set_matrix(top @ m)
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glMatrixMode(ctx, mode):
     ctx.matrix_mode = lookup(MAX_STACK_DEPTH, mode)
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glLoadIdentity(ctx):
     ctx.set_matrix(np.eye(4))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glLoadMatrixf(ctx, m):
     ctx.set_matrix(_matrix_arg(m, np.float32))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glLoadMatrixd(ctx, m):
     ctx.set_matrix(_matrix_arg(m, np.float64))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glMultMatrixf(ctx, m):
     _multiply(ctx, _matrix_arg(m, np.float32))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glMultMatrixd(ctx, m):
     _multiply(ctx, _matrix_arg(m, np.float64))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glPushMatrix(ctx):
     stack = ctx.stack
     if len(stack) >= MAX_STACK_DEPTH[ctx.matrix_mode]:
         raise Invalid(c.GL_STACK_OVERFLOW)
-    stack.append(stack[-1].copy())
+    stack.append(stack[-1])  # shared: stacked matrices are never changed in place
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glPopMatrix(ctx):
     stack = ctx.stack
     if len(stack) <= 1:
@@ -122,70 +138,61 @@ def glPopMatrix(ctx):
     stack.pop()
 
 
-def _quiet(*values):
-    """Silence numpy's warnings where non-finite arguments make NaN (as on Mesa)."""
-    return contextlib.nullcontext() if all(math.isfinite(v) for v in values) else np.errstate(all="ignore")
-
-
 def _translate(ctx, x, y, z):
-    top = ctx.stack[-1]
-    m = top.copy()
-    with _quiet(x, y, z):
-        m[:, 3] = top[:, 0] * x + top[:, 1] * y + top[:, 2] * z + top[:, 3]
-    ctx.set_matrix(m)
+    stack = ctx.stack
+    out = np.empty((4, 4))
+    matrix_kernel.translate(out, stack[-1], x, y, z)
+    stack[-1] = out
 
 
 def _scale(ctx, x, y, z):
-    with _quiet(x, y, z):
-        ctx.set_matrix(ctx.stack[-1] * np.array([x, y, z, 1.0]))
+    stack = ctx.stack
+    out = np.empty((4, 4))
+    matrix_kernel.scale(out, stack[-1], x, y, z)
+    stack[-1] = out
 
 
 def _rotate(ctx, angle, x, y, z):
     """GL's rotation by ``angle`` degrees about the normalised axis (x, y, z)."""
     if x == 0 and y == 0 and z == 0:
         return  # Mesa leaves the matrix as it is
-    if not all(math.isfinite(v) for v in (angle, x, y, z)):
+    if not (math.isfinite(angle) and math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
         _multiply(ctx, _NAN)
         return
     norm = math.hypot(x, y, z)
-    x, y, z = x / norm, y / norm, z / norm
     a = math.radians(angle)
-    c, s = math.cos(a), math.sin(a)
-    t = 1.0 - c
-    _multiply(ctx, np.array([
-        [x * x * t + c, x * y * t - z * s, x * z * t + y * s, 0.0],
-        [y * x * t + z * s, y * y * t + c, y * z * t - x * s, 0.0],
-        [z * x * t - y * s, z * y * t + x * s, z * z * t + c, 0.0],
-        [0.0, 0.0, 0.0, 1.0],
-    ]))
+    stack = ctx.stack
+    out = np.empty((4, 4))
+    matrix_kernel.rotate(out, stack[-1], x / norm, y / norm, z / norm, math.cos(a), math.sin(a))
+    stack[-1] = out
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glTranslatef(ctx, x, y, z):
     _translate(ctx, *_f32((x, y, z)))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glTranslated(ctx, x, y, z):
     _translate(ctx, float(x), float(y), float(z))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glScalef(ctx, x, y, z):
     _scale(ctx, *_f32((x, y, z)))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glScaled(ctx, x, y, z):
     _scale(ctx, float(x), float(y), float(z))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glRotatef(ctx, angle, x, y, z):
     _rotate(ctx, *_f32((angle, x, y, z)))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glRotated(ctx, angle, x, y, z):
     _rotate(ctx, float(angle), float(x), float(y), float(z))
 
@@ -209,12 +216,12 @@ def ortho_impl(ctx, left, right, bottom, top, near, far):
     _multiply(ctx, _safely(transform.ortho, l, r, b, t, n, f))
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glFrustum(ctx, left, right, bottom, top, near, far):
     frustum_impl(ctx, left, right, bottom, top, near, far)
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glOrtho(ctx, left, right, bottom, top, near, far):
     ortho_impl(ctx, left, right, bottom, top, near, far)
 
