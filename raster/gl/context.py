@@ -532,7 +532,7 @@ def _finite_segments(segments: list):
     first = segments[0].eye_from_object
     if all(s.eye_from_object is first for s in segments):  # pushed and popped, or never changed
         return (segments, first) if np.isfinite(first).all() else ([], first)
-    mats = np.stack([s.eye_from_object for s in segments])
+    mats = np.array([s.eye_from_object for s in segments], dtype=np.float64)  # (S, 4, 4); faster than np.stack
     finite = np.isfinite(mats).all(axis=(1, 2))
     if not finite.all():
         segments = [s for s, ok in zip(segments, finite.tolist()) if ok]

@@ -67,7 +67,7 @@ def _quad_diagonal(ctx, indexed: bool) -> bool:
 # -- glBegin / glEnd ----------------------------------------------------------
 
 
-@gl_function()
+@gl_function(keeps_draw_state=True)
 def glBegin(ctx, mode):
     mode = enum(mode)
     if mode in _UNSUPPORTED_MODES:
@@ -85,7 +85,7 @@ def glBegin(ctx, mode):
         ctx.begin_texcoord_changes = []
 
 
-@gl_function(in_begin=True)
+@gl_function(in_begin=True, keeps_draw_state=True)  # glMaterial's changes: lighting_changed()
 def glEnd(ctx):
     ctx.checking = True
     if not ctx.in_begin:
@@ -681,13 +681,13 @@ def _draw_elements(ctx, mode, count, gl_type, indices):
         mode = _mode(mode)
         dtype = np.dtype(_INDEX_TYPES[lookup(_INDEX_TYPES, gl_type)])
     count = enum(count)
-    non_negative(count)
-    if count == 0:
+    if count <= 0:
+        non_negative(count)
         return
     if indices is None or isinstance(indices, int):
         raise TypeError("raster.gl has no element buffers: pass the indices themselves")
     if type(indices) is np.ndarray and indices.dtype == dtype:
-        idx = indices.ravel()
+        idx = indices if indices.ndim == 1 else indices.ravel()
     else:
         idx = np.ravel(np.asarray(indices, dtype=dtype))
     if idx.size < count:
