@@ -62,7 +62,7 @@ class Setup(NamedTuple):
 
 
 class _Workspace:
-    """Setup's arrays kept from draw to draw and grown as needed.
+    """The vertex stage's and setup's arrays kept from draw to draw and grown as needed.
 
     A fresh 100 MB per frame for a 1M-triangle mesh costs its page faults
     again every frame; reusing the memory does not.  Each thread has its own
@@ -272,9 +272,11 @@ def _is_affine(state: DrawState, pos: np.ndarray) -> bool:
 
 def transform_vertices(pos, state: DrawState):
     n = len(pos)
-    pos_clip = np.empty((n, 4))
-    pos_window = np.empty((n, 4))
-    codes = np.empty(n, dtype=np.uint16)
+    # Kept from draw to draw like setup's rows: fresh arrays cost their page faults every frame
+    # (24k vertices: 0.3 against 0.7 ms of process time).
+    pos_clip = workspace.get("pos_clip", (n, 4), np.float64)
+    pos_window = workspace.get("pos_window", (n, 4), np.float64)
+    codes = workspace.get("codes", (n,), np.uint16)
     window = window_transform(state.viewport, state.depth_range)
     guard = guard_band(state.viewport)
     vertex.transform(pos, np.ascontiguousarray(state.eye_from_object, dtype=np.float64),
