@@ -294,6 +294,13 @@ def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
     """
     cls = np.empty(len(tris), dtype=np.uint8)
     vertex.classify(tris, codes, cls)
+    # A vertex whose clip position is not finite (NaN or infinite input, or finite input that
+    # overflowed in the transforms) drops the triangles it belongs to, as Mesa drops them.  One sum
+    # tells whether any is (it can only overflow where a coordinate is huge: then look closer).
+    with np.errstate(over="ignore", invalid="ignore"):
+        suspect = not np.isfinite(pos_clip.sum())
+    if suspect:
+        cls[(~np.isfinite(pos_clip).all(axis=1))[tris].any(axis=1)] = vertex.REJECT
     straddlers = np.flatnonzero(cls == vertex.CLIP)
     skip = cls == vertex.REJECT
     if len(straddlers) == 0:

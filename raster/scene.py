@@ -7,6 +7,7 @@ Images come back top-down (row 0 is the top), as image libraries expect.
 
 from __future__ import annotations
 
+import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -27,8 +28,18 @@ def _first_bad_row(bad: np.ndarray) -> int:
     return int(np.flatnonzero(bad.reshape(len(bad), -1).any(axis=1))[0])
 
 
+def _asarray(name: str, value, dtype=None) -> np.ndarray:
+    """np.asarray, with numpy's errors on ragged or non-numeric input reworded to name the argument."""
+    try:
+        return np.asarray(value, dtype=dtype)
+    except (TypeError, ValueError) as e:
+        ragged = "inhomogeneous" in str(e) or "sequence" in str(e)
+        raise (ValueError if ragged else TypeError)(
+            f"{name} must be {'a rectangular array' if ragged else 'numeric'}, got {value!r:.80}") from None
+
+
 def _float_array(name: str, value, widths: tuple[int, ...]) -> np.ndarray:
-    arr = np.asarray(value)
+    arr = _asarray(name, value)
     if arr.dtype == object or not (np.issubdtype(arr.dtype, np.number) or arr.dtype == bool):
         raise TypeError(f"{name} must be numeric, got dtype {arr.dtype}")
     if np.issubdtype(arr.dtype, np.complexfloating):
@@ -45,7 +56,7 @@ def _float_array(name: str, value, widths: tuple[int, ...]) -> np.ndarray:
 
 
 def _matrix(name: str, value) -> np.ndarray:
-    m = np.asarray(value, dtype=np.float64) if value is not None else np.eye(4)
+    m = _asarray(name, value, np.float64) if value is not None else np.eye(4)
     if m.shape != (4, 4):
         raise ValueError(f"{name} must be a (4, 4) matrix, got shape {m.shape}")
     if not np.all(np.isfinite(m)):
@@ -54,7 +65,7 @@ def _matrix(name: str, value) -> np.ndarray:
 
 
 def _rgba(name: str, value) -> tuple:
-    c = np.asarray(value, dtype=np.float64).ravel()
+    c = _asarray(name, value, np.float64).ravel()
     if c.shape not in ((3,), (4,)) or not np.all(np.isfinite(c)):
         raise ValueError(f"{name} must be 3 or 4 finite floats, got {value!r}")
     return tuple(float(v) for v in (np.append(c, 1.0) if c.shape == (3,) else c))
@@ -118,6 +129,9 @@ class Light:
         if d.shape != (3,) or not np.all(np.isfinite(d)):
             raise ValueError(f"spot_direction must be 3 finite floats, got {self.spot_direction!r}")
         self.spot_direction = tuple(float(v) for v in d)
+        for name in ("spot_cutoff", "spot_exponent"):
+            if isinstance(getattr(self, name), bool) or not isinstance(getattr(self, name), numbers.Real):
+                raise TypeError(f"{name} must be a real number, got {type(getattr(self, name)).__name__}")
         if not (0.0 <= self.spot_cutoff <= 90.0 or self.spot_cutoff == 180.0):
             raise ValueError(f"spot_cutoff must be in [0, 90] or 180, got {self.spot_cutoff!r}")
         if not 0.0 <= self.spot_exponent <= 128.0:

@@ -56,7 +56,8 @@ def _positions(positions) -> np.ndarray:
         raise ValueError(f"positions must have shape (N, 3), got {p.shape}")
     p = np.ascontiguousarray(p, dtype=np.float64)
     if not np.isfinite(p).all():
-        raise ValueError("positions must be finite")
+        row = int(np.flatnonzero(~np.isfinite(p).all(axis=1))[0])
+        raise ValueError(f"positions must be finite: row {row} is {p[row].tolist()}")
     return p
 
 
@@ -68,8 +69,10 @@ def _indices(indices, n: int) -> np.ndarray:
         raise TypeError(f"indices must be integers, got dtype {idx.dtype}")
     if idx.ndim != 2 or idx.shape[1] != 3:
         raise ValueError(f"indices must have shape (M, 3), got {idx.shape}")
-    if ((idx < 0) | (idx >= n)).any():
-        raise ValueError(f"indices must lie in [0, {n})")
+    bad = ((idx < 0) | (idx >= n)).any(axis=1)
+    if bad.any():
+        row = int(np.flatnonzero(bad)[0])
+        raise ValueError(f"indices must lie in [0, {n}): row {row} is {idx[row].tolist()}")
     return np.ascontiguousarray(idx, dtype=np.int64)
 
 
