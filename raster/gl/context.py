@@ -439,7 +439,8 @@ class Context:
         else:
             # Different modelviews in one batch: to eye space here, in float64, with the
             # pipeline's own arithmetic (kernels.vertex.transform's eye step).
-            positions = np.empty((int(counts.sum()), 4))
+            # The batch's arrays live in the pipeline's workspace (fresh ones cost page faults every frame).
+            positions = pipeline.workspace.get("gl_pos_eye", (int(counts.sum()), 4), np.float64)
             if instanced:
                 matrix_kernel.eye_instances(np.ascontiguousarray(first.positions, dtype=np.float64),
                                             eye_from_object, positions)
@@ -465,7 +466,9 @@ class Context:
             triangles = first.triangles
         elif instanced:
             shift = np.arange(0, len(positions), len(first.positions), dtype=np.int64)
-            triangles = (first.triangles[None, :, :] + shift[:, None, None]).reshape(-1, 3)
+            per = first.triangles.shape[0]
+            triangles = pipeline.workspace.get("gl_triangles", (len(segments) * per, 3), np.int64)
+            np.add(first.triangles[None, :, :], shift[:, None, None], out=triangles.reshape(len(segments), per, 3))
         else:
             starts = np.cumsum(counts) - counts
             tri_counts = np.fromiter((len(s.triangles) for s in segments), dtype=np.int64, count=len(segments))
@@ -480,7 +483,9 @@ class Context:
             # takes into the lighting equation enters it unclamped.
             prepare = _clamp_colors if lit is None else _nan_to_one_array
             if instanced and first.colors is not None:  # prepared once, then repeated
-                colors = np.tile(prepare(first.colors), (len(segments), 1))
+                one = prepare(first.colors)
+                colors = pipeline.workspace.get("gl_colors", (len(segments) * len(one), 4), np.float32)
+                colors.reshape(len(segments), len(one), 4)[:] = one
             else:
                 parts = []
                 for s in segments:
