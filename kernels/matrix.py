@@ -4,7 +4,9 @@ taking a batch of segments, each with its own modelview, to eye space.
 A scene that draws many small objects calls glTranslate, glRotate and glScale
 once per object; in NumPy each is several array operations of a few
 microseconds, here it is one call of well under a microsecond.  Matrices are
-(4, 4) C-order float64 acting on column vectors; each matrix function writes
+(4, 4) C-order float64 acting on column vectors, scalars Python floats (the
+callers convert, so one compiled variant serves; compiled on first use, not
+at import, and kept in Numba's cache); each matrix function writes
 ``top @ X`` into a new ``out`` (a returned array costs Numba twice the call),
 so the front end never changes a stacked matrix in place and a push can share
 it.  Nothing here runs in parallel: the inputs are a few hundred numbers, and
@@ -17,14 +19,10 @@ those of the NumPy expressions they replace.
 """
 
 import numpy as np
-from numba import njit, types
-
-_M = "float64[:, ::1]"
-# The front end's kept copies of client arrays are read-only (raster.gl.geometry._snapshot).
-_READONLY_ROWS = types.Array(types.float64, 2, "C", readonly=True)
+from numba import njit
 
 
-@njit(f"void({_M}, {_M}, float64, float64, float64)", cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def translate(out, top, x, y, z):
     """``out = top @ T(x, y, z)``: only the last column changes."""
     for i in range(4):
@@ -34,7 +32,7 @@ def translate(out, top, x, y, z):
         out[i, 3] = top[i, 0] * x + top[i, 1] * y + top[i, 2] * z + top[i, 3]
 
 
-@njit(f"void({_M}, {_M}, float64, float64, float64)", cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def scale(out, top, x, y, z):
     """``out = top @ S(x, y, z)``: the first three columns scaled."""
     for i in range(4):
@@ -44,7 +42,7 @@ def scale(out, top, x, y, z):
         out[i, 3] = top[i, 3]
 
 
-@njit(f"void({_M}, {_M}, float64, float64, float64, float64, float64)", cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def rotate(out, top, x, y, z, c, s):
     """``out = top @ R``: GL's rotation about the unit axis (x, y, z) with cosine ``c`` and sine ``s``."""
     t = 1.0 - c
@@ -65,8 +63,7 @@ def rotate(out, top, x, y, z, c, s):
         out[i, 3] = top[i, 0] * 0.0 + top[i, 1] * 0.0 + top[i, 2] * 0.0 + top[i, 3]
 
 
-@njit("void(float64[:, ::1], int64[::1], float64[:, :, ::1], float64[:, ::1])", cache=True,
-      error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def eye_positions(pos_object, segment, eye_from_object, pos_eye):
     """``pos_eye[i] = eye_from_object[segment[i]] @ pos_object[i]`` for (N, 4) positions.
 
@@ -84,8 +81,7 @@ def eye_positions(pos_object, segment, eye_from_object, pos_eye):
         pos_eye[i, 3] = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
 
 
-@njit([types.void(rows, types.float64[:, :, ::1], types.float64[:, ::1])
-       for rows in (types.float64[:, ::1], _READONLY_ROWS)], cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy")
 def eye_instances(pos_object, eye_from_object, pos_eye):
     """``pos_eye[s * V + i] = eye_from_object[s] @ pos_object[i]``: one (V, 4) mesh under S modelviews.
 
