@@ -622,26 +622,30 @@ def _texcoords(rows: np.ndarray) -> np.ndarray:
     return texcoords
 
 
+_VERTEX_ARRAY, _COLOR_ARRAY, _NORMAL_ARRAY, _TEXCOORD_ARRAY = (
+    c.GL_VERTEX_ARRAY, c.GL_COLOR_ARRAY, c.GL_NORMAL_ARRAY, c.GL_TEXTURE_COORD_ARRAY)
+
+
 def _arrays_draw(ctx, mode, count, triangles):
     """Fetch the enabled arrays for vertices 0..count-1 and queue ``triangles`` into them."""
-    spec = ctx.arrays.get(c.GL_VERTEX_ARRAY)
-    enabled = ctx.client_enabled
-    if not enabled[c.GL_VERTEX_ARRAY] or spec is None or len(triangles) == 0:
+    arrays, enabled = ctx.arrays, ctx.client_enabled
+    spec = arrays.get(_VERTEX_ARRAY)
+    if spec is None or not enabled[_VERTEX_ARRAY] or len(triangles) == 0:
         return  # nothing to draw (Mesa draws nothing without a vertex array, and no error)
     positions = _snapshot(spec, count, _positions)
     colors = ctx.color
-    cspec = ctx.arrays.get(c.GL_COLOR_ARRAY)
-    if enabled[c.GL_COLOR_ARRAY] and cspec is not None:
+    cspec = arrays.get(_COLOR_ARRAY)
+    if cspec is not None and enabled[_COLOR_ARRAY]:
         colors = _snapshot(cspec, count, _COLOR_CONVERTERS[cspec.gl_type])
-    normals = None
-    nspec = ctx.arrays.get(c.GL_NORMAL_ARRAY)
+    normals = texcoords = None
     textured = ctx.enabled[c.GL_TEXTURE_2D]
-    if (ctx.lit or textured) and enabled[c.GL_NORMAL_ARRAY] and nspec is not None:
-        normals = _snapshot(nspec, count, _NORMAL_CONVERTERS[nspec.gl_type])
-    texcoords = None
-    tspec = ctx.arrays.get(c.GL_TEXTURE_COORD_ARRAY)
-    if textured and enabled[c.GL_TEXTURE_COORD_ARRAY] and tspec is not None:
-        texcoords = _snapshot(tspec, count, _texcoords)
+    if textured or ctx.lit:
+        nspec = arrays.get(_NORMAL_ARRAY)
+        if nspec is not None and enabled[_NORMAL_ARRAY]:
+            normals = _snapshot(nspec, count, _NORMAL_CONVERTERS[nspec.gl_type])
+        tspec = arrays.get(_TEXCOORD_ARRAY)
+        if textured and tspec is not None and enabled[_TEXCOORD_ARRAY]:
+            texcoords = _snapshot(tspec, count, _texcoords)
     ctx.submit(positions, triangles, colors, normals, texcoords=texcoords)
 
 

@@ -156,7 +156,9 @@ def _rotate(ctx, angle, x, y, z):
     """GL's rotation by ``angle`` degrees about the normalised axis (x, y, z)."""
     if x == 0 and y == 0 and z == 0:
         return  # Mesa leaves the matrix as it is
-    if not (math.isfinite(angle) and math.isfinite(x) and math.isfinite(y) and math.isfinite(z)):
+    # One test for the usual case: the sum is finite only if every term is (a finite sum that
+    # overflows takes the four tests).
+    if not math.isfinite(angle + x + y + z) and not all(map(math.isfinite, (angle, x, y, z))):
         _multiply(ctx, _NAN)
         return
     norm = math.hypot(x, y, z)
@@ -169,7 +171,11 @@ def _rotate(ctx, angle, x, y, z):
 
 @gl_function(keeps_draw_state=True)
 def glTranslatef(ctx, x, y, z):
-    _translate(ctx, *_f32((x, y, z)))
+    try:  # _f32, inline: the call a scene makes per object
+        x, y, z = _F32X3.unpack(_F32X3.pack(x, y, z))
+    except (struct.error, OverflowError):
+        x, y, z = _f32((x, y, z))
+    _translate(ctx, x, y, z)
 
 
 @gl_function(keeps_draw_state=True)
@@ -189,7 +195,11 @@ def glScaled(ctx, x, y, z):
 
 @gl_function(keeps_draw_state=True)
 def glRotatef(ctx, angle, x, y, z):
-    _rotate(ctx, *_f32((angle, x, y, z)))
+    try:  # _f32, inline
+        angle, x, y, z = _F32X4.unpack(_F32X4.pack(angle, x, y, z))
+    except (struct.error, OverflowError):
+        angle, x, y, z = _f32((angle, x, y, z))
+    _rotate(ctx, angle, x, y, z)
 
 
 @gl_function(keeps_draw_state=True)
