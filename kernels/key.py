@@ -24,6 +24,9 @@ TEX_WRAP_S_SHIFT = 16  # two bits: kernels.texture's wrap code for s
 TEX_WRAP_T_SHIFT = 18  # two bits: the same for t
 TEX_ENV_SHIFT = 20  # two bits: the texture environment, one of TEX_ENVS
 TEX_SEPARATE = 1 << 22  # with TEXTURE (Gouraud or flat): the specular colour is added after texturing
+SAMPLES_SHIFT = 23  # two bits: kernels.multisample's sample-count code; 0 is one sample (none of its code)
+SAMPLES_MASK = 3 << SAMPLES_SHIFT
+SAMPLES_AT_CENTRE = 1 << 25  # with SAMPLES: every sample at the pixel centre (GL_MULTISAMPLE disabled)
 
 TEX_ENVS = ("modulate", "replace", "decal", "blend")
 MODULATE, REPLACE, DECAL, BLEND = range(4)
@@ -56,4 +59,6 @@ def describe(key: int) -> str:
                      f"{TEX_ENVS[(key >> TEX_ENV_SHIFT) & 3]})")
     if key & PERSPECTIVE:
         parts.append("perspective")
+    if key & SAMPLES_MASK:
+        parts.append(f"msaa{4 << (((key >> SAMPLES_SHIFT) & 3) - 1)}" + ("-centre" if key & SAMPLES_AT_CENTRE else ""))
     return "+".join(parts)

@@ -1,24 +1,30 @@
 """Multisampling: sample positions, and the raster path that covers, depth-tests and writes per sample.
 
-Sample positions are the standard D3D / Vulkan patterns (the ones llvmpipe
-uses for 4x): a rotated grid for 4 samples, sparse n-rooks patterns for 8
-and 16 (every row and every column of the 1/N-pixel grid holds one sample,
-so an edge along either axis is estimated to 1/N).  ``OFFSETS[code, s]`` is
-sample ``s``'s offset from the pixel centre in fixed-point units (1/256
-pixel, ``kernels.setup``), x right and y up (GL's window): the published
-tables are y-down from the pixel's top-left corner, and are flipped so that
-an image shown top-down shows the standard pattern.  Offsets are multiples
-of 1/16 pixel, so an edge function at a sample is the integer value at the
-centre plus ``A ox + B oy``: exact, and the fill rule holds per sample.
+Sample positions are the standard D3D / Vulkan patterns: a rotated grid for
+4 samples, sparse n-rooks patterns for 8 and 16 (every row and every column
+of the 1/N-pixel grid holds one sample, so an edge along either axis is
+estimated to 1/N).  They are taken in GL's window coordinates, (0, 0) the
+pixel's bottom-left corner and y up, as llvmpipe takes its 4x pattern (its
+GL_SAMPLE_POSITION reports these numbers, and its 4x images match raster's:
+tests/test_antialias.py).  ``OFFSETS[code, s]`` is sample ``s``'s offset
+from the pixel centre in fixed-point units (1/256 pixel, ``kernels.setup``).
+Offsets are multiples of 1/16 pixel, so an edge function at a sample is the
+integer value at the centre plus ``A ox + B oy``: exact, and the fill rule
+holds per sample.
 """
 
 import numpy as np
+from numba import njit
+
+from . import key as K
+from .depth import depth_pass
+from .layout import BLOCK, BLOCK_PIXELS, BLOCKS_PER_TILE, TILE_PIXELS
 
 # Sample counts by the key's SAMPLES code (kernels.key): code 0 is single-sample rendering.
 COUNTS = (1, 4, 8, 16)
 MAX_SAMPLES = 16
 
-# (x, y) in [0, 1) from the pixel's top-left corner, y down: D3D's standard patterns.
+# (x, y) in [0, 1) from the pixel's bottom-left corner, y up (GL's SAMPLE_POSITION): the standard patterns.
 _STANDARD = {
     1: ((0.5, 0.5),),
     4: ((0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875)),
@@ -32,11 +38,11 @@ _STANDARD = {
 
 
 def _fixed_offsets(n: int) -> np.ndarray:
-    """(MAX_SAMPLES, 2) int64: pattern ``n``'s offsets from the centre in 1/256 pixel, y up; zero-padded."""
+    """(MAX_SAMPLES, 2) int64: pattern ``n``'s offsets from the centre in 1/256 pixel; zero-padded."""
     out = np.zeros((MAX_SAMPLES, 2), dtype=np.int64)
     for s, (x, y) in enumerate(_STANDARD[n]):
         out[s, 0] = round((x - 0.5) * 256)
-        out[s, 1] = round((0.5 - y) * 256)
+        out[s, 1] = round((y - 0.5) * 256)
     return out
 
 
@@ -53,3 +59,212 @@ def code_of(samples: int) -> int:
 def sample_offsets(samples: int) -> np.ndarray:
     """(samples, 2) int64 offsets from the pixel centre in 1/256 pixel, x right, y up."""
     return OFFSETS[code_of(samples), :samples].copy()
+
+
+# -- the raster path ----------------------------------------------------------------------------
+#
+# Reached from kernels.raster.raster_tiles, per triangle and tile, when the key has a SAMPLES code.
+# Coverage and depth are per sample: each sample's edge values are the centre's plus A ox + B oy
+# (exact integers), its depth the depth plane at the sample; the colour is computed once per
+# pixel, at the pixel centre (GL without centroid sampling), for the pixels where some sample
+# passed, and written to each sample that passed.  The pieces are kernels.raster's, unchanged.
+
+# The key bits _cover_block needs when it only covers and tests depth (no barycentrics).
+_COVER_BITS = K.DEPTH_TEST | K.DEPTH_WRITE | K.DEPTH_FUNC_MASK
+_CENTRE = np.zeros((MAX_SAMPLES, 2), dtype=np.int64)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _offsets(key):
+    """The sample offsets the key asks for (a compile-time constant table)."""
+    if key & K.SAMPLES_AT_CENTRE:
+        return _CENTRE
+    return OFFSETS[(key >> K.SAMPLES_SHIFT) & 3]
+
+
+@njit(forceinline=True, error_model="numpy")
+def _centre_barycentrics(key, pf, w1, w2):
+    """Barycentrics at the block's pixel centres (perspective-correct), where the colour is computed."""
+    for k in range(BLOCK_PIXELS):
+        fi = np.float32(k & (BLOCK - 1))
+        fj = np.float32(k >> 3)
+        v1 = pf[R.PF_L1] + pf[R.PF_L1 + 1] * fi + pf[R.PF_L1 + 2] * fj
+        v2 = pf[R.PF_L2] + pf[R.PF_L2 + 1] * fi + pf[R.PF_L2 + 2] * fj
+        if key & K.PERSPECTIVE:
+            v1, v2 = R._perspective(v1, v2, pf[R.PF_Q], pf[R.PF_Q + 1], pf[R.PF_Q + 2], pf[R.PF_Q + 3],
+                                    pf[R.PF_Q + 4])
+        w1[k] = v1
+        w2[k] = v2
+
+
+@njit(cache=True, error_model="numpy")
+def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                    za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
+                    side, lights, material, model, cm, point, color, lit):
+    """A triangle whose box is a few pixels, pixel by pixel: samples covered and tested, one colour."""
+    func = (key >> K.DEPTH_FUNC_SHIFT) & 7
+    n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
+    offsets = _offsets(key)
+    for y in range(y0, y1 + 1):
+        py = oy + y
+        for x in range(x0, x1 + 1):
+            px = ox + x
+            e0 = a0 * px + b0 * py + c0
+            e1 = a1 * px + b1 * py + c1
+            e2 = a2 * px + b2 * py + c2
+            p = R._pixel_offset(x, y)
+            passed = 0
+            for s in range(n):
+                sx = offsets[s, 0]
+                sy = offsets[s, 1]
+                # a0 = 256 A: the edge moves by A sx + B sy at a sample (sx, sy) in 1/256 pixel.
+                if ((e0 + (a0 >> 8) * sx + (b0 >> 8) * sy) | (e1 + (a1 >> 8) * sx + (b1 >> 8) * sy)
+                        | (e2 + (a2 >> 8) * sx + (b2 >> 8) * sy)) < 0:
+                    continue
+                fx = px + sx / 256.0
+                fy = py + sy / 256.0
+                z = min(max(np.float32(za * fx + zb * fy + zc), np.float32(0.0)), np.float32(1.0))
+                q = s * TILE_PIXELS + p
+                if key & K.DEPTH_TEST:
+                    if not depth_pass(func, z, dtile[q]):
+                        continue
+                if key & K.DEPTH_WRITE:
+                    dtile[q] = z
+                passed |= 1 << s
+            if passed == 0:
+                continue
+            v1 = np.float32(0.0)
+            v2 = np.float32(0.0)
+            if key & (K.INTERP_COLOR | K.PHONG):
+                v1 = np.float32(la1 * px + lb1 * py + lc1)
+                v2 = np.float32(la2 * px + lb2 * py + lc2)
+                if key & K.PERSPECTIVE:
+                    v1, v2 = R._perspective(v1, v2, q0, dq1, dq2, q1, q2)
+            if key & K.PHONG:
+                col = R._phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit)
+            else:
+                col = R._color_at(key, attr, v1, v2, flat)
+            for s in range(n):
+                if (passed >> s) & 1:
+                    ctile[s * TILE_PIXELS + p] = col
+
+
+@njit(forceinline=True, error_model="numpy")
+def _cover_samples(key, dtile, base, px, py, e0, e1, e2, a0, b0, a1, b1, a2, b2, m, nn, za, zb, zc, pe, pf,
+                   smask, live, anymask, w1, w2):
+    """Coverage and depth of every sample of one block: ``smask[s]`` per sample, ``anymask`` their union.
+
+    ``m`` and ``nn`` are the edges' largest and smallest steps over a block (as in kernels.raster);
+    a sample whose edges miss the whole block is marked not ``live`` and costs nothing more.
+    Returns whether any sample of the block passed.
+    """
+    n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
+    offsets = _offsets(key)
+    for k in range(BLOCK_PIXELS):
+        anymask[k] = False
+    for s in range(n):
+        sx = offsets[s, 0]
+        sy = offsets[s, 1]
+        es0 = e0 + (a0 >> 8) * sx + (b0 >> 8) * sy
+        es1 = e1 + (a1 >> 8) * sx + (b1 >> 8) * sy
+        es2 = e2 + (a2 >> 8) * sx + (b2 >> 8) * sy
+        live[s] = not (es0 + m[0] < 0 or es1 + m[1] < 0 or es2 + m[2] < 0)
+        if not live[s]:
+            continue
+        full = (es0 + nn[0] >= 0 and es1 + nn[1] >= 0 and es2 + nn[2] >= 0 and pe[R.PE_LO_X] <= 0
+                and pe[R.PE_LO_Y] <= 0 and pe[R.PE_HI_X] >= BLOCK - 1 and pe[R.PE_HI_Y] >= BLOCK - 1)
+        pe[R.PE_E] = es0
+        pe[R.PE_E + 1] = es1
+        pe[R.PE_E + 2] = es2
+        pf[R.PF_Z] = za * (px + sx / 256.0) + zb * (py + sy / 256.0) + zc
+        at = s * TILE_PIXELS + base
+        mask = smask[s]
+        R._cover_block(key & _COVER_BITS, not full, dtile[at:at + BLOCK_PIXELS], pe, pf, mask, w1, w2)
+        for k in range(BLOCK_PIXELS):
+            anymask[k] |= mask[k]
+    return R._any(anymask)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _extremes(a, b, m, nn, i):
+    """An edge's largest and smallest change from a block's corner over the block (corners its gradient picks)."""
+    m[i] = max(a, 0) * (BLOCK - 1) + max(b, 0) * (BLOCK - 1)
+    nn[i] = min(a, 0) * (BLOCK - 1) + min(b, 0) * (BLOCK - 1)
+
+
+@njit(cache=True, error_model="numpy")
+def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                         za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, tex, flat, side,
+                         lights, material, model, cm, point, vcolor, lit, texels, levels, tparams, env_color,
+                         tex_alpha, w1, w2, pe, pf, frag, ts, tt):
+    """One triangle over one tile of a multisample buffer (the arguments are kernels.raster's locals)."""
+    if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= R.SMALL_TRIANGLE_PIXELS:
+        _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                        za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
+                        side, lights, material, model, cm, point, vcolor, lit)
+        return
+    n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
+    smask = np.empty((MAX_SAMPLES, BLOCK_PIXELS), dtype=np.bool_)
+    live = np.empty(MAX_SAMPLES, dtype=np.bool_)
+    anymask = np.empty(BLOCK_PIXELS, dtype=np.bool_)
+    shaded = np.empty(BLOCK_PIXELS, dtype=np.uint32)
+    # Each edge's largest and smallest step over a block, tested per sample in _cover_samples.
+    m = np.empty(3, dtype=np.int64)
+    nn = np.empty(3, dtype=np.int64)
+    _extremes(a0, b0, m, nn, 0)
+    _extremes(a1, b1, m, nn, 1)
+    _extremes(a2, b2, m, nn, 2)
+    pe[R.PE_A] = a0
+    pe[R.PE_A + 1] = a1
+    pe[R.PE_A + 2] = a2
+    pe[R.PE_B] = b0
+    pe[R.PE_B + 1] = b1
+    pe[R.PE_B + 2] = b2
+    pf[R.PF_Z + 1] = za
+    pf[R.PF_Z + 2] = zb
+    pf[R.PF_L1 + 1] = la1
+    pf[R.PF_L1 + 2] = lb1
+    pf[R.PF_L2 + 1] = la2
+    pf[R.PF_L2 + 2] = lb2
+    pf[R.PF_Q] = q0
+    pf[R.PF_Q + 1] = dq1
+    pf[R.PF_Q + 2] = dq2
+    pf[R.PF_Q + 3] = q1
+    pf[R.PF_Q + 4] = q2
+    for by in range(y0 // BLOCK, y1 // BLOCK + 1):
+        py = oy + by * BLOCK
+        for bx in range(x0 // BLOCK, x1 // BLOCK + 1):
+            px = ox + bx * BLOCK
+            e0 = a0 * px + b0 * py + c0
+            e1 = a1 * px + b1 * py + c1
+            e2 = a2 * px + b2 * py + c2
+            base = (by * BLOCKS_PER_TILE + bx) * BLOCK_PIXELS
+            pe[R.PE_LO_X] = x0 - bx * BLOCK
+            pe[R.PE_HI_X] = x1 - bx * BLOCK
+            pe[R.PE_LO_Y] = y0 - by * BLOCK
+            pe[R.PE_HI_Y] = y1 - by * BLOCK
+            if not _cover_samples(key, dtile, base, px, py, e0, e1, e2, a0, b0, a1, b1, a2, b2, m, nn,
+                                  za, zb, zc, pe, pf, smask, live, anymask, w1, w2):
+                continue
+            if key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE):
+                pf[R.PF_L1] = la1 * px + lb1 * py + lc1
+                pf[R.PF_L2] = la2 * px + lb2 * py + lc2
+                _centre_barycentrics(key, pf, w1, w2)
+            if key & K.TEXTURE:
+                R._texture_stage(key, shaded, anymask, w1, w2, attr, tex, flat, side, lights, material, model,
+                                 cm, point, vcolor, lit, texels, levels, tparams, env_color, tex_alpha, frag, ts, tt)
+            elif key & K.PHONG:
+                R._phong_stage(key, shaded, 0, anymask, w1, w2, attr, side, lights, material, model, cm, point,
+                               vcolor, lit)
+            else:
+                R._color_block(key, shaded, anymask, w1, w2, attr, flat)
+            for s in range(n):
+                if not live[s]:
+                    continue
+                at = s * TILE_PIXELS + base
+                for k in range(BLOCK_PIXELS):
+                    if smask[s, k]:
+                        ctile[at + k] = shaded[k]
+
+
+from . import raster as R  # noqa: E402  (at the end: kernels.raster imports this module, and its pieces are used only when compiled)

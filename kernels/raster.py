@@ -397,6 +397,10 @@ def _gather_attributes(attrs, v0, v1, v2, off, out):
 _texture_stage = _only_if(K.TEXTURE, _texture_block)
 _phong_stage = _only_if(K.PHONG, _phong_block)
 
+from .multisample import multisample_triangle  # noqa: E402  (multisample builds on the pieces above)
+
+_multisample_stage = _only_if(K.SAMPLES_MASK, multisample_triangle)
+
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area, verts,
@@ -472,6 +476,12 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             lc2 = 0.0
             if key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE):
                 la1, lb1, lc1, la2, lb2, lc2 = _bary_planes(pos_window, v0, v1, v2, a1, b1, c1, a2, b2, c2, ia)
+            if key & K.SAMPLES_MASK:
+                _multisample_stage(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                                   za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, tex, flat,
+                                   side, lights, material, model, cm, point, vcolor, lit, texels, levels, tparams,
+                                   env_color, tex_alpha, w1, w2, pe, pf, frag, ts, tt)
+                continue
             if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
                 _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                 za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,

@@ -78,12 +78,15 @@ def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, cull, front_ccw,
+def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, reach, cull, front_ccw,
           valid, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
     """One row per triangle; ``valid[t] = 0`` for skipped, culled and empty ones.
 
     ``rect`` = (x0, y0, x1, y1) pixel bounds (inclusive-exclusive) of what may
-    be drawn: framebuffer, viewport and scissor intersected.  ``verts`` gets
+    be drawn: framebuffer, viewport and scissor intersected.  ``reach`` (fixed
+    point, 0 without multisampling) is how far a sample lies from its pixel
+    centre at most, per axis: the box holds every pixel with a sample that
+    may be inside (``kernels.multisample``).  ``verts`` gets
     the vertex indices in counter-clockwise order, so the raster kernel reads
     attributes from ``attrs`` (V, Ka) itself and nothing per triangle is
     copied that a vertex already holds.  ``inv_area`` is 1 / (twice the
@@ -115,11 +118,12 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
         y1 = _snap(fy1)
         x2 = _snap(fx2)
         y2 = _snap(fy2)
-        # Pixels whose centres may be inside: ceil((min - 128) / 256) .. floor((max - 128) / 256).
-        bx0 = max((min(x0, x1, x2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[0])
-        by0 = max((min(y0, y1, y2) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[1])
-        bx1 = min((max(x0, x1, x2) - HALF) >> SUBPIXEL_BITS, rect[2] - 1)
-        by1 = min((max(y0, y1, y2) - HALF) >> SUBPIXEL_BITS, rect[3] - 1)
+        # Pixels whose centres (or samples, within reach of them) may be inside:
+        # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
+        bx0 = max((min(x0, x1, x2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[0])
+        by0 = max((min(y0, y1, y2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[1])
+        bx1 = min((max(x0, x1, x2) - HALF + reach) >> SUBPIXEL_BITS, rect[2] - 1)
+        by1 = min((max(y0, y1, y2) - HALF + reach) >> SUBPIXEL_BITS, rect[3] - 1)
         if bx0 > bx1 or by0 > by1:
             continue  # no pixel centre in reach: most triangles of a dense mesh end here
         area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)

@@ -9,6 +9,11 @@ give top-down images, ``read_color(bottom_up=True)`` GL's row order.
 
 Colour is RGBA8 packed little-endian into ``uint32`` (viewed as bytes it reads
 R, G, B, A).  Depth is ``float32`` window depth in [0, 1].
+
+``samples`` > 1 makes a multisample buffer: each tile holds that many planes
+of 4096 (``kernels.layout``), colour and depth per sample.  Reads resolve
+(colour averaged, depth the nearest sample's, ``kernels.resolve``);
+``read_samples`` gives the planes unresolved.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ import numpy as np
 
 from kernels.layout import BLOCK, TILE, TILE_PIXELS
 from kernels import resolve as _resolve
+from kernels.multisample import COUNTS as SAMPLE_COUNTS
 
 MAX_SIZE = 16384
 
@@ -39,12 +45,15 @@ def pack_rgba8(rgba) -> np.uint32:
 class Framebuffer:
     """An RGBA8 colour buffer and a float32 depth buffer of ``width`` x ``height``."""
 
-    def __init__(self, width: int, height: int):
+    def __init__(self, width: int, height: int, samples: int = 1):
         self.width = _check_size("width", width)
         self.height = _check_size("height", height)
+        if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or samples not in SAMPLE_COUNTS:
+            raise ValueError(f"samples must be one of {SAMPLE_COUNTS}, got {samples!r}")
+        self.samples = int(samples)
         self.tiles_x = -(-self.width // TILE)
         self.tiles_y = -(-self.height // TILE)
-        shape = (self.tiles_y, self.tiles_x, TILE_PIXELS)
+        shape = (self.tiles_y, self.tiles_x, self.samples * TILE_PIXELS)
         self.color = np.zeros(shape, dtype=np.uint32)
         self.depth = np.ones(shape, dtype=np.float32)
 
@@ -73,12 +82,31 @@ class Framebuffer:
                 _resolve.fill_rect_f32(self.depth, x0, y0, x1, y1, d)
 
     def read_color(self, bottom_up: bool = False) -> np.ndarray:
-        """Colour as an (H, W, 4) uint8 array, top-down unless ``bottom_up``."""
-        img = _resolve.untile_u32(self.color, self.width, self.height)
+        """Colour as an (H, W, 4) uint8 array, top-down unless ``bottom_up``; samples averaged."""
+        if self.samples > 1:
+            img = _resolve.resolve_u32(self.color, self.width, self.height)
+        else:
+            img = _resolve.untile_u32(self.color, self.width, self.height)
         img = img.view(np.uint8).reshape(self.height, self.width, 4)
         return img if bottom_up else img[::-1].copy()
 
-    def read_depth(self, bottom_up: bool = False) -> np.ndarray:
-        """Window depth as an (H, W) float32 array, top-down unless ``bottom_up``."""
-        img = _resolve.untile_f32(self.depth, self.width, self.height)
+    def read_depth(self, bottom_up: bool = False, near_is_one: bool = False) -> np.ndarray:
+        """Window depth as an (H, W) float32 array, top-down unless ``bottom_up``.
+
+        A multisample buffer gives the nearest sample's: the smallest depth,
+        the largest when ``near_is_one`` (a reversed depth range).
+        """
+        if self.samples > 1:
+            img = _resolve.resolve_f32(self.depth, self.width, self.height, near_is_one)
+        else:
+            img = _resolve.untile_f32(self.depth, self.width, self.height)
         return img if bottom_up else img[::-1].copy()
+
+    def read_samples(self, bottom_up: bool = False):
+        """Every sample unresolved: colour (S, H, W, 4) uint8 and depth (S, H, W) float32."""
+        color = _resolve.untile_samples(self.color, self.width, self.height)
+        color = color.view(np.uint8).reshape(self.samples, self.height, self.width, 4)
+        depth = _resolve.untile_samples(self.depth, self.width, self.height)
+        if not bottom_up:
+            color, depth = color[:, ::-1].copy(), depth[:, ::-1].copy()
+        return color, depth

@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from kernels import binning, key as K, raster as raster_kernel, setup as setup_kernel, vertex
+from kernels import binning, key as K, multisample, raster as raster_kernel, setup as setup_kernel, vertex
 from kernels.layout import TILE
 
 from . import lighting as lowering
@@ -324,7 +324,22 @@ def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
             out_skip.view(np.uint8), pos_window, colors)
 
 
-def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state) -> Setup:
+def multisample_key(fb: Framebuffer, state: DrawState) -> int:
+    """The key's sample bits: none for a one-sample buffer; all samples at the centre with GL_MULTISAMPLE off."""
+    if fb.samples == 1:
+        return 0
+    key = multisample.code_of(fb.samples) << K.SAMPLES_SHIFT
+    return key if state.multisample else key | K.SAMPLES_AT_CENTRE
+
+
+def sample_reach(key: int) -> int:
+    """How far (1/256 pixel, per axis) the key's samples lie from a pixel centre at most: setup's box reach."""
+    if key & K.SAMPLES_AT_CENTRE:
+        return 0
+    return multisample.REACH[(key & K.SAMPLES_MASK) >> K.SAMPLES_SHIFT]
+
+
+def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state, reach=0) -> Setup:
     t = len(tris)
     ws = workspace
     out = Setup(
@@ -339,7 +354,7 @@ def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, s
         flat_color=ws.get("flat_color", (t,), np.uint32),
     )
     setup_kernel.setup(tris, provoking, skip, pos_window, shading.attrs, shading.two_side, shading.secondary,
-                       rect, _CULL[state.cull_face], state.front_face == "ccw", *out)
+                       rect, reach, _CULL[state.cull_face], state.front_face == "ccw", *out)
     return out
 
 
@@ -377,12 +392,13 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     # Lit colours vary over a triangle even where the vertex colours are all one.
     varying = per_vertex or state.lighting is not None
     smooth = varying and state.shade_model == "smooth"
-    s = setup_triangles(tris, provoking, skip, pos_window, shading, rect, state)
+    samples_key = multisample_key(fb, state)
+    s = setup_triangles(tris, provoking, skip, pos_window, shading, rect, state, sample_reach(samples_key))
     tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
     tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
     if len(tiles) == 0:
         return
-    key = feature_key(state, smooth, perspective, packed)
+    key = feature_key(state, smooth, perspective, packed) | samples_key
     texels, levels, tparams = _NO_TEXTURE if packed is None else (packed.texels, packed.levels, packed.params)
     env_color = np.asarray(state.texture.env_color if packed is not None else (0, 0, 0, 0), dtype=np.float32)
     tex_alpha = bool(getattr(state.texture.texture, "has_alpha", True)) if packed is not None else True

@@ -501,12 +501,12 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
                     separate_specular=separate_specular, texture_env=texture_env)
     if samples > 1 and antialias == "ssaa":
         color, depth = _supersample(fb, scene, camera, base, bg, lighting, sample_offsets(samples))
-    elif samples > 1:
-        raise NotImplementedError("antialias='msaa' with samples > 1 is not built yet; use antialias='ssaa'")
     else:
+        if samples > 1:
+            fb = Framebuffer(fb.width, fb.height, samples=samples)
         fb.clear(color=bg, depth=base.depth_range[1])  # the far end: 1, or 0 reversed
         _draw_scene(fb, scene, camera, base, lighting)
-        color, depth = fb.read_color(), fb.read_depth()
+        color, depth = fb.read_color(), fb.read_depth(near_is_one=base.depth_range[0] > base.depth_range[1])
     frame = Frame(color, depth, camera=camera)
     if wanted:
         _outputs.fill(frame, wanted, scene.meshes, base, camera.view, shading)

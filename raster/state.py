@@ -150,6 +150,8 @@ class DrawState:
     texture: TextureState | None = None
     # The texture coordinate used when a textured draw has none per vertex (GL's current one).
     texcoord: tuple[float, float, float, float] = (0.0, 0.0, 0.0, 1.0)
+    # GL_MULTISAMPLE: in a multisample framebuffer, cover and depth-test at each sample (else at the centre).
+    multisample: bool = True
 
     def validate(self) -> None:
         """Raise ValueError naming the field that is out of its domain."""

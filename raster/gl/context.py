@@ -82,8 +82,9 @@ CAPABILITIES[c.GL_MULTISAMPLE] = True
 # Capabilities that change the picture and that raster does not implement yet:
 # a draw with one of them enabled raises NotImplementedError rather than
 # render something Mesa would not.  (The stencil test is absent because a
-# context without a stencil buffer passes it always, as GL says; dithering,
-# multisampling and the texgen enables change nothing while texturing is off.)
+# context without a stencil buffer passes it always, as GL says; dithering
+# and the texgen enables change nothing while texturing is off, and
+# GL_MULTISAMPLE nothing in a one-sample context.)
 UNIMPLEMENTED = {
     c.GL_ALPHA_TEST: "GL_ALPHA_TEST", c.GL_BLEND: "GL_BLEND",
     c.GL_COLOR_LOGIC_OP: "GL_COLOR_LOGIC_OP", c.GL_FOG: "GL_FOG",
@@ -137,10 +138,15 @@ class Context:
     previously current context, if any, is current again after it).
     ``error_checking=False`` turns off the PyOpenGL-style exceptions: errors
     are then only recorded, the first one sticking until ``glGetError``.
+    ``samples`` (1, 4, 8 or 16) chooses a multisample framebuffer, as a
+    visual's sample count is chosen when a window context is made:
+    GL_MULTISAMPLE (on by default) then covers and depth-tests per sample
+    and shades once per pixel; glReadPixels reads the resolved image.
     """
 
-    def __init__(self, width: int, height: int, *, error_checking: bool = True):
-        self.framebuffer = Framebuffer(width, height)
+    def __init__(self, width: int, height: int, *, samples: int = 1, error_checking: bool = True):
+        self.framebuffer = Framebuffer(width, height, samples=samples)
+        self.samples = self.framebuffer.samples
         self.width = self.framebuffer.width
         self.height = self.framebuffer.height
         self.error_checking = bool(error_checking)
@@ -297,7 +303,8 @@ class Context:
         return (
             self.projection.tobytes(), self.viewport, self.depth_range,
             self.enabled[c.GL_DEPTH_TEST], self.depth_func, self.depth_write, cull,
-            self.front_face, self.shade_model, scissor, lighting, texstate.texture_key(self),
+            self.front_face, self.shade_model, scissor, self.enabled[c.GL_MULTISAMPLE], lighting,
+            texstate.texture_key(self),
         )
 
     def _check_implemented(self) -> None:
@@ -408,6 +415,7 @@ class Context:
             front_face=FRONT_FACES[self.front_face],
             shade_model=SHADE_MODELS[self.shade_model],
             scissor=key[9],
+            multisample=key[10],
             lighting=lightstate.lighting_state(self) if lit else None,
             texture=texstate.texture_state(self) if key[-1] is not None else None,
         )

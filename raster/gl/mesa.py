@@ -425,6 +425,37 @@ def time_frames(
     )
 
 
+def multisample_target(GL, width: int, height: int, samples: int):
+    """A bound multisample framebuffer object (RGBA8, 24-bit depth) on Mesa; None on raster.gl.
+
+    OSMesa has no multisample visual (GL_SAMPLE_BUFFERS is 0), so a scene
+    multisamples on Mesa by drawing into one of these and blitting it to the
+    window (``resolve_target``); raster.gl's context is made with the sample
+    count instead and has no framebuffer objects.
+    """
+    if not hasattr(GL, "glRenderbufferStorageMultisample"):
+        return None
+    target = GL.glGenFramebuffers(1)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, target)
+    color, depth = GL.glGenRenderbuffers(2)
+    for rb, fmt, attachment in ((color, GL.GL_RGBA8, GL.GL_COLOR_ATTACHMENT0),
+                                (depth, GL.GL_DEPTH_COMPONENT24, GL.GL_DEPTH_ATTACHMENT)):
+        GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
+        GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, samples, fmt, width, height)
+        GL.glFramebufferRenderbuffer(GL.GL_FRAMEBUFFER, attachment, GL.GL_RENDERBUFFER, rb)
+    return target
+
+
+def resolve_target(GL, target, width: int, height: int) -> None:
+    """Blit (resolve) a ``multisample_target`` into the window and bind the window again."""
+    if target is None:
+        return
+    GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, target)
+    GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, 0)
+    GL.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+    GL.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0)
+
+
 def renderer(driver: str = "llvmpipe", threads: int = 2) -> str:
     """GL_RENDERER of that configuration's worker, e.g. 'llvmpipe (LLVM 15.0.6, 256 bits)'."""
     return _call(driver, threads, "renderer")

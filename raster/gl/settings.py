@@ -214,6 +214,8 @@ _QUERIES = {
     c.GL_ALPHA_BITS: lambda ctx: (_INT, 8),
     c.GL_DEPTH_BITS: lambda ctx: (_INT, 24),  # float32 depth: a 24-bit significand
     c.GL_STENCIL_BITS: lambda ctx: (_INT, 0),
+    c.GL_SAMPLE_BUFFERS: lambda ctx: (_INT, 1 if ctx.samples > 1 else 0),
+    c.GL_SAMPLES: lambda ctx: (_INT, ctx.samples if ctx.samples > 1 else 0),
     c.GL_VERTEX_ARRAY_SIZE: lambda ctx: (_INT, _array_field(ctx, c.GL_VERTEX_ARRAY, "size", 4)),
     c.GL_VERTEX_ARRAY_TYPE: lambda ctx: (_INT, _array_field(ctx, c.GL_VERTEX_ARRAY, "gl_type", c.GL_FLOAT)),
     c.GL_VERTEX_ARRAY_STRIDE: lambda ctx: (_INT, _array_field(ctx, c.GL_VERTEX_ARRAY, "stride", 0)),
