@@ -237,12 +237,14 @@ def test_msaa_and_ssaa_agree_on_flat_geometry(samples):
     meshes = _flat_patchwork(samples, w, h)
     scene = raster.Scene(meshes, lit=False)
     cam = _window_camera(w, h)
-    ms = raster.render(scene, cam, w, h, shading="flat", samples=samples, antialias="msaa")
-    ss = raster.render(scene, cam, w, h, shading="flat", samples=samples, antialias="ssaa")
-    plain = raster.render(scene, cam, w, h, shading="flat")
-    np.testing.assert_array_equal(ms.color, ss.color)
-    np.testing.assert_array_equal(ms.depth, ss.depth)
-    assert (ms.color != plain.color).any(axis=-1).mean() > 0.2  # the edges did change
+    for reversed_z in (False, True) if samples == 4 else (False,):
+        kw = dict(shading="flat", reversed_z=reversed_z)
+        ms = raster.render(scene, cam, w, h, samples=samples, antialias="msaa", **kw)
+        ss = raster.render(scene, cam, w, h, samples=samples, antialias="ssaa", **kw)
+        plain = raster.render(scene, cam, w, h, **kw)
+        np.testing.assert_array_equal(ms.color, ss.color)
+        np.testing.assert_array_equal(ms.depth, ss.depth)  # both the nearest sample's, reversed or not
+        assert (ms.color != plain.color).any(axis=-1).mean() > 0.2  # the edges did change
 
 
 def _stripes(width, height):
