@@ -255,7 +255,7 @@ def checker_ground_study(width: int = 256, height: int = 192, samples: int = 16)
     reference = (mean * frac)[::-1, :, None] * 255.0
     settings = [Setting(FILTER_LABELS[f], lambda f=f: make(f)) for f in MIN_FILTERS]
     for f in ("nearest", "linear_mipmap_linear"):
-        settings += antialias_settings(lambda f=f, **kw: make(f, **kw), FILTER_LABELS[f] + ", ")
+        settings += antialias_settings(lambda f=f, **kw: make(f, **kw), FILTER_LABELS[f] + " + ")
     return Study("checker_ground", f"perspective checkered ground plane; mean over each pixel from "
                  f"{samples}x{samples} stratified exact samples", reference, (0,), settings)
 
