@@ -165,12 +165,12 @@ def lights() -> np.ndarray:
 
 
 def antialias() -> np.ndarray:
-    """One sample per pixel against 16 (``render(..., samples=16)``), enlarged 2x so the edges show."""
+    """One sample per pixel against 16 (``render(..., samples=16)``, multisampled), enlarged 2x so the edges show."""
     from .demo import demo_camera, demo_scene
 
     w, h = CELL[0] // 2, CELL[1] // 2
     scene, cam = demo_scene(), demo_camera(w / h)
-    frames = [render(scene, cam, w, h, **options) for options in ({}, dict(samples=16, antialias="ssaa"))]
+    frames = [render(scene, cam, w, h, samples=samples) for samples in (1, 16)]
     return frames_grid([np.repeat(np.repeat(f.color, 2, axis=0), 2, axis=1) for f in frames]).image
 
 
