@@ -138,8 +138,10 @@ def keyframes(keys, frames: int, *, times=None, closed: bool = False, projection
               aspect: float = 1.0, near: float = 0.1, far: float = 100.0) -> list[Camera]:
     """``frames`` cameras interpolated through ``keys``, each ``(eye, at)``, ``(eye, at, up)`` or a dict of those.
 
-    Eye, at and up each follow a Catmull-Rom spline (see the module
-    docstring); up is then made perpendicular to the view by ``look_at``.
+    Eye, at and up each follow a Catmull-Rom spline (a cubic Hermite curve
+    through every key, its tangent at a key the difference of the two
+    neighbours over their time span: C1); up is then made perpendicular to
+    the view by ``look_at`` (docs/animation.md).
     ``times`` are the keys' times, increasing (default evenly spaced); for a
     ``closed`` path, which returns to the first key and loops, one more time
     gives when it is back at the first key.  An open path's first and last

@@ -236,8 +236,8 @@ def iter_frames(jobs, width: int = 640, height: int = 480, *, client=None, proce
     ``options`` apply to every job that does not set its own.  ``client``: a
     ``distributed.Client`` to render on its cluster, each frame with
     ``retries`` further attempts if its task fails.  ``processes``: None or
-    1 renders here; N >= 2 in N local worker processes (see the module
-    docstring for when that pays).  ``progress``: a tqdm bar on stderr;
+    1 renders here; N >= 2 in N local worker processes (docs/batch.md says
+    when that pays: on 2 cores, never).  ``progress``: a tqdm bar on stderr;
     None shows it only on a terminal and only after a second, False never.
     """
     tasks = _tasks(jobs, width, height, options)
