@@ -15,7 +15,11 @@ environment, reversed depth, supersampling).  For each:
 - culling front and back faces leaves the cleared picture;
 - a convex polygon cut into random triangles (a fan from a random inner point, edges split at
   random points), drawn one triangle at a time through a perspective camera, covers each pixel
-  centre inside it exactly once and none outside, also when it reaches past the guard band.
+  centre inside it exactly once and none outside, also when it reaches past the guard band;
+- random eye-space triangles crossing the near and far planes and the guard band are the exact
+  ray-cast picture of tests/test_stiff.py (coverage, colour within 1 LSB, depth within float32
+  rounding) at every pixel the exact picture does not leave to rounding (ties with an edge, the
+  near or far plane or the cleared depth; triangles seen edge-on).
 
 The raster kernel is the generic one (``pipeline.draw(..., specialised=False)``): one compiled
 variant serves every feature key the fuzzer draws, where the specialised kernel would compile
@@ -223,3 +227,91 @@ def test_split_polygon_covers_each_pixel_once(generic_kernel, polygon, scale, ti
     sure_in, sure_out = margin > 1 / 64, margin < -1 / 64
     assert (counts[sure_in] == 1).all(), f"{int((counts[sure_in] == 0).sum())} pixels inside left out"
     assert (counts[sure_out] == 0).all()
+
+
+# ---------------------------------------------------------------------------
+# Random triangles against the exact picture
+
+
+# The raster kernel evaluates depth in float32 from its value at an 8x8 block's corner plus two float32
+# products.  The corner may lie up to 8 pixels outside the triangle, so its value reaches
+# |z| + 8 (|dz/dx| + |dz/dy|): four roundings of 2**-24 of that size bound the error, the bound below
+# times (1 + 8 slope) (slope: the largest exact depth change per pixel).
+DEPTH_PLANE = 4 * 2.0**-24
+
+
+@st.composite
+def eye_triangles(draw):
+    """1 to 3 triangles in eye space, vertices in front of the eye from half the near distance to past
+    the far plane, and out to 1e4 times the view's width (past the guard band).  (Vertices behind the
+    eye and at w = 0, and near/far ratios of 1e-6, are tests/test_stiff.py's fixed cases: at random,
+    the exact picture is there mostly ties that rounding decides.)"""
+    near = draw(st.sampled_from([0.1, 1.0]))
+    far = near * draw(st.sampled_from([10.0, 100.0]))
+    fovy = draw(st.floats(10.0, 150.0))
+    tris = []
+    for _ in range(draw(st.integers(1, 3))):
+        corners = []
+        for _ in range(3):
+            z = -draw(st.one_of(st.floats(0.5 * near, 3.0 * near), st.floats(near, 1.5 * far)))
+            spread = np.tan(np.radians(fovy) / 2) * max(abs(z), near) * draw(st.sampled_from([0.5, 1.5, 1e4]))
+            # An irrational nudge of 1e-7 of the spread: hypothesis likes 0 and 1/2, which put vertices
+            # and edges exactly on pixel centres, where only the fill rule decides.
+            corners.append((draw(st.floats(-1, 1)) * spread + 1.4142135e-7 * spread,
+                            draw(st.floats(-1, 1)) * spread + 1.7320508e-7 * spread, z))
+        colors = tuple(tuple(draw(st.floats(0, 1)) for _ in range(3)) for _ in range(3))
+        tris.append((tuple(corners), colors))
+    return fovy, near, far, tris
+
+
+# derandomize: the same examples every run, so that CI sees a pass or a failure, never a coin toss.
+@settings(max_examples=80, derandomize=True, **SETTINGS)
+@given(eye_triangles(), st.integers(8, 40), st.integers(8, 40))
+def test_random_triangles_match_the_exact_picture(generic_kernel, case, w, h):
+    """Clipping by near, far, w = 0 and the guard band, perspective-correct colour and depth, at the
+    pixels where the exact ray-cast picture is well conditioned: a 1/64-pixel move of the centre
+    changes neither which triangle it sees nor its colour by more than 1 LSB (an edge, two
+    triangles crossing, a triangle seen almost edge-on are decided by rounding and the fill rule),
+    and its depth is not within rounding of the near plane (0) or the cleared 1.0."""
+    from test_stiff import exact_picture
+
+    fovy, near, far, tris = case
+    for corners, _ in tris:  # a plane through the eye is seen edge-on: where it projects is rounding
+        a, b, c = (np.asarray(v) for v in corners)
+        n = np.cross(b - a, c - a)
+        assume(abs(a @ n) > 1e-5 * np.linalg.norm(n) * max(np.abs(corners).max(), near))
+    pos = np.array([p for corners, _ in tris for p in corners])
+    colors = np.array([c + (1.0,) for _, cs in tris for c in cs])
+    mesh = raster.Mesh(pos, np.arange(len(pos)).reshape(-1, 3), colors=colors)
+    camera = raster.Camera(np.eye(4), transform.perspective(fovy, w / h, near, far))
+    f = raster.render(mesh, camera, w, h, background=(0, 0, 0, 0))
+    want_color, want_depth, seen = exact_picture(fovy, near, far, tris, w, h, ids=True)
+    covered = np.isfinite(want_depth)
+    certain = np.ones_like(covered)
+    slope = np.zeros(covered.shape)
+    # Moves of 1/64 to 1/65536 pixel: vertices snap to 1/256, which moves an edge by up to
+    # 1/512; the smaller moves catch centres by the edge of a sliver thinner than 1/64.
+    for step in (1 / 64, 1 / 256, 1 / 1024, 1 / 65536):
+        for dx, dy in ((-step, -step), (-step, step), (step, -step), (step, step), (step, 0), (-step, 0),
+                       (0, step), (0, -step)):
+            c, d, s = exact_picture(fovy, near, far, tris, w, h, dx, dy, ids=True)
+            certain &= s == seen  # coverage and the triangle in front: an edge or a crossing in reach
+            with np.errstate(invalid="ignore"):
+                certain &= ~covered | (np.abs(c - want_color).max(-1) * 255 <= 1.0)
+                if step == 1 / 64:
+                    slope = np.maximum(slope, np.abs(d - want_depth) / (2 * step))
+    # A triangle touching the near or far plane within rounding is clipped there or not by rounding.
+    for n2, f2 in ((near * (1 - 1e-6), far * (1 + 1e-6)), (near * (1 + 1e-6), far * (1 - 1e-6))):
+        certain &= exact_picture(fovy, n2, f2, tris, w, h, ids=True)[2] == seen
+    # A depth within rounding of the cleared 1.0 passes or fails GL_LESS by that rounding; one within
+    # rounding of 0 lies on the near plane, which clips it or not by rounding.
+    with np.errstate(invalid="ignore"):
+        tie = DEPTH_PLANE * (1.0 + 8.0 * slope)
+        certain &= ~covered | ((1.0 - want_depth > tie) & (want_depth > tie))
+    got = f.color[..., 3] > 0
+    assert not ((got != covered) & certain).any()
+    both = got & covered & certain
+    err = np.abs(f.color[..., :3].astype(int) - np.round(want_color * 255))[both]
+    assert err.size == 0 or err.max() <= 1, err.max()
+    derr = (np.abs(f.depth.astype(np.float64) - want_depth) / (1.0 + 8.0 * slope))[both]
+    assert derr.size == 0 or derr.max() <= DEPTH_PLANE, derr.max()

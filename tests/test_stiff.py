@@ -136,7 +136,7 @@ def perspective(fovy, aspect, near, far):
                      [0, 0, (far + near) / (near - far), 2 * far * near / (near - far)], [0, 0, -1, 0]])
 
 
-def exact_picture(fovy, near, far, triangles, w, h, dx=0.0, dy=0.0):
+def exact_picture(fovy, near, far, triangles, w, h, dx=0.0, dy=0.0, ids=False):
     """What each pixel centre (moved by dx, dy pixels) sees of eye-space triangles under
     gluPerspective, with depth test LESS against a cleared 1.0 in float32.
 
@@ -144,7 +144,8 @@ def exact_picture(fovy, near, far, triangles, w, h, dx=0.0, dy=0.0):
     the centre when p is inside it (3-D barycentrics >= 0) and between the near and far planes.
     Colour is the barycentric blend at p (perspective-correct interpolation is exactly that), depth
     the window depth of p.  Returns colour (h, w, 3) float64 in [0, 1] where covered, depth (h, w)
-    float64 (inf where not covered), rows top-down.
+    float64 (inf where not covered), rows top-down; with ``ids`` also (h, w) the index of the triangle
+    seen (-1 where none).
     """
     P = perspective(fovy, w / h, near, far)
     xs = (np.arange(w) + 0.5 + dx) / w * 2.0 - 1.0
@@ -153,11 +154,16 @@ def exact_picture(fovy, near, far, triangles, w, h, dx=0.0, dy=0.0):
     ray = np.stack([X / P[0, 0], Y / P[1, 1], -np.ones_like(X)], -1)
     color = np.zeros((h, w, 3))
     depth = np.full((h, w), np.inf)
-    for corners, colors in triangles:
+    seen = np.full((h, w), -1)
+    for index, (corners, colors) in enumerate(triangles):
         a, b, c = (np.asarray(v, dtype=np.float64) for v in corners)
-        n = np.cross(b - a, c - a)
+        # The plane's normal and offset from the vertex nearest the eye: with one vertex 1e4 times
+        # farther than the others, a . n from that one would lose the depth to rounding.
+        k = int(np.argmin([np.linalg.norm(a), np.linalg.norm(b), np.linalg.norm(c)]))
+        o, u, v = ((a, b, c), (b, c, a), (c, a, b))[k]  # a cyclic turn keeps the orientation
+        n = np.cross(u - o, v - o)
         with np.errstate(all="ignore"):
-            t = (a @ n) / (ray @ n)
+            t = (o @ n) / (ray @ n)
             p = t[..., None] * ray
             # Each weight from the vectors to p: the weight of a far vertex stays exact where
             # 1 - l0 - l1 would drown it in rounding (a floor 1e9 long).
@@ -171,7 +177,8 @@ def exact_picture(fovy, near, far, triangles, w, h, dx=0.0, dy=0.0):
         blend = l0[..., None] * col[0] + l1[..., None] * col[1] + l2[..., None] * col[2]
         color[hit] = blend[hit]
         depth[hit] = z[hit]
-    return color, depth
+        seen[hit] = index
+    return (color, depth, seen) if ids else (color, depth)
 
 
 def _exact_cases():
