@@ -3,8 +3,9 @@
 ``render_all()`` gives ``{name: (color, depth)}`` for a fixed set of scenes through the scene API:
 Gouraud, lit Phong, textured trilinear (with Phong lighting too), a dense mesh, geometry clipped by
 the near plane and the guard band.  Run as a script, ``python determinism_scenes.py OUT.npz`` writes
-them to OUT.npz, so that a process started with another ``NUMBA_NUM_THREADS`` (Numba fixes the
-thread count when it is imported) can be compared bit for bit.
+them to OUT.npz (only the scenes named after it, if any), so that a process started with another
+``NUMBA_NUM_THREADS`` or ``NUMBA_CPU_NAME`` (Numba reads both when it is imported) can be compared
+bit for bit.
 """
 
 from __future__ import annotations
@@ -69,15 +70,17 @@ def scenes():
     }
 
 
-def render_all():
+def render_all(names=None):
+    """{name: (color, depth)} of every scene, or of those in ``names``."""
     out = {}
     for name, (scene, camera, options) in scenes().items():
-        f = raster.render(scene, camera, W, H, **options)
-        out[name] = (f.color, f.depth)
+        if names is None or name in names:
+            f = raster.render(scene, camera, W, H, **options)
+            out[name] = (f.color, f.depth)
     return out
 
 
-if __name__ == "__main__":
-    frames = render_all()
+if __name__ == "__main__":  # OUT.npz [scene names...]
+    frames = render_all(sys.argv[2:] or None)
     np.savez(sys.argv[1], **{f"{k}_color": c for k, (c, _) in frames.items()},
              **{f"{k}_depth": d for k, (_, d) in frames.items()})

@@ -5,12 +5,14 @@
   when it is imported), against this process;
 - with the raster kernel specialised to the scene's feature key (the default) and with the generic
   kernel that tests the key at run time (``pipeline.draw(..., specialised=False)``), the one
-  code-path option the project offers.
+  code-path option the project offers;
+- with the kernels compiled for a generic x86-64 CPU (``NUMBA_CPU_NAME=generic``: SSE2, no AVX or
+  FMA) and for this machine's own (AVX-512 here): vector width does not change a bit.
 
 The scenes (tests/determinism_scenes.py): Gouraud, lit Gouraud and Phong, textured trilinear with
 Phong lighting, a textured die, a 40k-triangle lit torus, triangles clipped by the near plane and the
-guard band.  The project has no vector-width or fast-math option (no ``fastmath`` in the kernels, no
-NUMBA_CPU_* setting of its own): there is nothing more to compare.  Why the images are the same
+guard band.  The project has no vector-width or fast-math option of its own (no ``fastmath`` in the
+kernels, no NUMBA_CPU_* setting): Numba's NUMBA_CPU_NAME is the one knob, tested above.  Why the images are the same
 whatever the thread count: each tile is drawn by one thread, in submission order (kernels.binning),
 and every per-pixel value depends only on its triangle's setup row.
 """
@@ -57,21 +59,39 @@ def test_run_to_run(frames):
     _assert_identical(frames, D.render_all(), "from run to run")
 
 
+def _render_in_subprocess(tmp_path, env, names=()):
+    """determinism_scenes rendered by a new interpreter with ``env`` added; (frames, its stdout)."""
+    out = tmp_path / "frames.npz"
+    script = str(HERE / "determinism_scenes.py")
+    code = (f"import runpy, sys, numba; sys.argv = [{script!r}] + sys.argv[1:]; "
+            f"runpy.run_path({script!r}, run_name='__main__'); print(numba.get_num_threads(), numba.config.CPU_NAME)")
+    done = subprocess.run([sys.executable, "-c", code, str(out), *names], env=dict(os.environ, **env),
+                          capture_output=True, text=True, timeout=1800)
+    assert done.returncode == 0, done.stderr[-2000:]
+    got = np.load(out)
+    names = names or [k[:-len("_color")] for k in got.files if k.endswith("_color")]
+    return {name: (got[f"{name}_color"], got[f"{name}_depth"]) for name in names}, done.stdout.split()
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("threads", [1, 2])
 def test_thread_counts(frames, threads, tmp_path):
-    out = tmp_path / f"frames_{threads}.npz"
-    env = dict(os.environ, NUMBA_NUM_THREADS=str(threads))
-    script = str(HERE / "determinism_scenes.py")
-    code = (f"import runpy, sys, numba; sys.argv = [{script!r}, sys.argv[1]]; "
-            f"runpy.run_path({script!r}, run_name='__main__'); print(numba.get_num_threads())")
-    done = subprocess.run([sys.executable, "-c", code, str(out)], env=env, capture_output=True, text=True,
-                          timeout=1800)
-    assert done.returncode == 0, done.stderr[-2000:]
-    assert done.stdout.split()[-1] == str(threads)
-    got = np.load(out)
-    other = {name: (got[f"{name}_color"], got[f"{name}_depth"]) for name in frames}
+    other, said = _render_in_subprocess(tmp_path, dict(NUMBA_NUM_THREADS=str(threads)))
+    assert said[-2] == str(threads)
+    assert set(other) == set(frames)
     _assert_identical(frames, other, f"with NUMBA_NUM_THREADS={threads}")
+
+
+@pytest.mark.slow
+def test_vector_width(frames, tmp_path):
+    """Kernels compiled for a generic x86-64 CPU (SSE2 only: no AVX, no FMA) give the bits this
+    machine's native build gives (measured here on AVX-512: identical).  Two scenes only, in a cache
+    of its own, since every kernel is compiled anew (about 85 s here)."""
+    names = ["lit_gouraud", "textured_die"]
+    other, said = _render_in_subprocess(tmp_path, dict(NUMBA_CPU_NAME="generic", NUMBA_CACHE_DIR=str(tmp_path)),
+                                        names)
+    assert said[-1] == "generic"
+    _assert_identical({k: frames[k] for k in names}, other, "between generic and native CPU code")
 
 
 def _lit_torus_state(per_pixel):
