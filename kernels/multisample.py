@@ -100,7 +100,7 @@ def _centre_barycentrics(key, pf, w1, w2):
 @njit(cache=True, error_model="numpy")
 def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
-                    side, lights, material, model, cm, point, color, lit):
+                    side, lights, material, model, cm, pts, col, lit):
     """A triangle whose box is a few pixels, pixel by pixel: samples covered and tested, one colour."""
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
     n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
@@ -141,12 +141,12 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
                 if key & K.PERSPECTIVE:
                     v1, v2 = R._perspective(v1, v2, q0, dq1, dq2, q1, q2)
             if key & K.PHONG:
-                col = R._phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit)
+                color = R._phong_pixel(key, attr, v1, v2, side, lights, material, model, cm, pts, col, lit)
             else:
-                col = R._color_at(key, attr, v1, v2, flat)
+                color = R._color_at(key, attr, v1, v2, flat)
             for s in range(n):
                 if (passed >> s) & 1:
-                    ctile[s * TILE_PIXELS + p] = col
+                    ctile[s * TILE_PIXELS + p] = color
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -195,13 +195,13 @@ def _extremes(a, b, m, nn, i):
 @njit(cache=True, error_model="numpy")
 def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                          za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, tex, flat, side,
-                         lights, material, model, cm, point, vcolor, lit, texels, levels, tparams, env_color,
-                         tex_alpha, w1, w2, pe, pf, frag, ts, tt):
+                         lights, material, model, cm, pts, col, lit, texels, levels, tparams, env_color,
+                         tex_alpha, w1, w2, pe, pf):
     """One triangle over one tile of a multisample buffer (the arguments are kernels.raster's locals)."""
     if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= R.SMALL_TRIANGLE_PIXELS:
         _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                         za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
-                        side, lights, material, model, cm, point, vcolor, lit)
+                        side, lights, material, model, cm, pts, col, lit)
         return
     n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
     smask = np.empty((MAX_SAMPLES, BLOCK_PIXELS), dtype=np.bool_)
@@ -252,10 +252,9 @@ def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, 
                 _centre_barycentrics(key, pf, w1, w2)
             if key & K.TEXTURE:
                 R._texture_stage(key, shaded, anymask, w1, w2, attr, tex, flat, side, lights, material, model,
-                                 cm, point, vcolor, lit, texels, levels, tparams, env_color, tex_alpha, frag, ts, tt)
+                                 cm, texels, levels, tparams, env_color, tex_alpha)
             elif key & K.PHONG:
-                R._phong_stage(key, shaded, 0, anymask, w1, w2, attr, side, lights, material, model, cm, point,
-                               vcolor, lit)
+                R._phong_stage(key, shaded, anymask, w1, w2, attr, side, lights, material, model, cm)
             else:
                 R._color_block(key, shaded, anymask, w1, w2, attr, flat)
             for s in range(n):

@@ -20,10 +20,47 @@ from . import key as K
 from .depth import depth_pass
 from .layout import BLOCK, BLOCKS_PER_TILE, TILE
 from . import texture as T
-from .lighting import shade
+from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
+                       POINTS, shade_points)
 from .shade import pack
+from .stack import stack_empty
 
 BLOCK_PIXELS = BLOCK * BLOCK
+
+
+def _only_if(bit, fn):
+    """``fn`` called with the key when the literal key has ``bit``; otherwise nothing, not even typed.
+
+    Numba types and compiles every branch of a function, also those a literal
+    key makes dead, and compiles each callee once per key; a guard made by
+    ``overload`` decides at typing time, so a variant without texturing never
+    compiles the texture block (a third of a variant's compile time).
+    """
+    def guard(key, *args):
+        raise NotImplementedError("only callable from jitted code")
+
+    @overload(guard, jit_options=dict(error_model="numpy"), prefer_literal=True)
+    def _guard(key, *args):
+        if isinstance(key, types.Literal) and not (key.literal_value & bit):
+            def skip(key, *args):
+                return None
+            return skip
+
+        if isinstance(key, types.Literal):
+            # A call through *args hands the callee the key's plain type (int64), and
+            # ``fn`` would be compiled once for all keys with every branch kept:
+            # unpack the arguments and pass the value on as a constant instead.
+            names = ", ".join(f"a{i}" for i in range(len(args)))
+            source = f"def run_literal(key, *args):\n    {names}, = args\n    fn(literal_key, {names})\n"
+            scope = {"fn": fn, "literal_key": key.literal_value}
+            exec(source, scope)
+            return scope["run_literal"]
+
+        def run(key, *args):
+            fn(key, *args)
+        return run
+
+    return guard
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -139,41 +176,60 @@ def _color_at(key, attr, v1, v2, flat):
 
 
 @njit(forceinline=True, error_model="numpy")
-def _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
-    """Per-pixel lighting at barycentrics (v1, v2) into ``lit``: the vertex stage's ``shade``, per pixel."""
-    for c in range(7):
-        point[c] = attr[0, c] + v1 * attr[1, c] + v2 * attr[2, c]
-    nx = point[0]
-    ny = point[1]
-    nz = point[2]
-    # Phong shading renormalises the interpolated direction; its length is the vertex
-    # normals' interpolated length, which is 1 under GL_NORMALIZE and what GL would
-    # light with otherwise, so per-pixel and per-vertex lighting agree on scaled normals.
+def _phong_point(key, attr, v1, v2, k, pts, col):
+    """Point k of the plane buffers: the normal, position (and colour) interpolated at barycentrics (v1, v2).
+
+    Phong shading renormalises the interpolated direction; its length is the
+    vertex normals' interpolated length, which is 1 under GL_NORMALIZE and
+    what GL would light with otherwise, so per-pixel and per-vertex lighting
+    agree on scaled normals.
+    """
+    # Interpolated in float32 (the attributes' type), lit in float64.
+    nx = np.float64(attr[0, 0] + v1 * attr[1, 0] + v2 * attr[2, 0])
+    ny = np.float64(attr[0, 1] + v1 * attr[1, 1] + v2 * attr[2, 1])
+    nz = np.float64(attr[0, 2] + v1 * attr[1, 2] + v2 * attr[2, 2])
+    target = np.float64(attr[0, 6] + v1 * attr[1, 6] + v2 * attr[2, 6])
     length = np.sqrt(nx * nx + ny * ny + nz * nz)
-    if length > 0.0:
-        scale = point[6] / length
-        nx *= scale
-        ny *= scale
-        nz *= scale
-    if key & K.PHONG_COLOR:
-        for c in range(4):
-            color[c] = attr[0, 7 + c] + v1 * attr[1, 7 + c] + v2 * attr[2, 7 + c]
-    shade(nx, ny, nz, point[3], point[4], point[5], side, lights, material, model, cm[side], color, lit)
+    scale = target / length if length > 0.0 else 1.0
+    pts[P_NX * POINTS + k] = nx * scale
+    pts[P_NY * POINTS + k] = ny * scale
+    pts[P_NZ * POINTS + k] = nz * scale
+    pts[P_PX * POINTS + k] = attr[0, 3] + v1 * attr[1, 3] + v2 * attr[2, 3]
+    pts[P_PY * POINTS + k] = attr[0, 4] + v1 * attr[1, 4] + v2 * attr[2, 4]
+    pts[P_PZ * POINTS + k] = attr[0, 5] + v1 * attr[1, 5] + v2 * attr[2, 5]
+    for c in range(COLOR_PLANES):
+        if key & K.PHONG_COLOR:
+            col[c * POINTS + k] = attr[0, 7 + c] + v1 * attr[1, 7 + c] + v2 * attr[2, 7 + c]
+        else:
+            col[c * POINTS + k] = 1.0
 
 
 @njit(forceinline=True, error_model="numpy")
-def _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit):
-    """Per-pixel lighting at barycentrics (v1, v2), packed."""
-    _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit)
+def _phong_points(key, attr, w1, w2, side, lights, material, model, cm, pts, col, lit):
+    """Per-pixel lighting of a whole block at barycentrics (w1, w2) into the planes of ``lit``."""
+    for k in range(BLOCK_PIXELS):
+        _phong_point(key, attr, w1[k], w2[k], k, pts, col)
+    shade_points(BLOCK_PIXELS, pts, col, side, lights, material, model, cm[side], lit)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _phong_color(key, lit, k):
+    """Point k of the lit planes, packed: primary plus secondary, each clamped first under separate specular."""
+    r = lit[k]
+    g = lit[POINTS + k]
+    b = lit[2 * POINTS + k]
+    sr = lit[4 * POINTS + k]
+    sg = lit[5 * POINTS + k]
+    sb = lit[6 * POINTS + k]
     if key & K.PHONG_SEPARATE:
-        r = min(max(lit[0], 0.0), 1.0) + min(max(lit[4], 0.0), 1.0)
-        g = min(max(lit[1], 0.0), 1.0) + min(max(lit[5], 0.0), 1.0)
-        b = min(max(lit[2], 0.0), 1.0) + min(max(lit[6], 0.0), 1.0)
+        r = min(max(r, 0.0), 1.0) + min(max(sr, 0.0), 1.0)
+        g = min(max(g, 0.0), 1.0) + min(max(sg, 0.0), 1.0)
+        b = min(max(b, 0.0), 1.0) + min(max(sb, 0.0), 1.0)
     else:
-        r = lit[0] + lit[4]
-        g = lit[1] + lit[5]
-        b = lit[2] + lit[6]
-    return pack(np.float32(r), np.float32(g), np.float32(b), np.float32(lit[3]))
+        r += sr
+        g += sg
+        b += sb
+    return pack(np.float32(r), np.float32(g), np.float32(b), np.float32(lit[3 * POINTS + k]))
 
 
 @njit(cache=True, error_model="numpy")
@@ -185,11 +241,61 @@ def _color_block(key, cblock, mask, w1, w2, attr, flat):
 
 
 @njit(cache=True, error_model="numpy")
-def _phong_block(key, ctile, base, mask, w1, w2, attr, side, lights, material, model, cm, point, color, lit):
+def _phong_block(key, cblock, mask, w1, w2, attr, side, lights, material, model, cm):
+    """Per-pixel lighting of a whole block into stack buffers, then the pixels that passed (multisampling)."""
+    pts = stack_empty(POINT_BUFFER, np.float64)
+    col = stack_empty(COLOR_BUFFER, np.float64)
+    lit = stack_empty(OUT_BUFFER, np.float64)
+    _phong_points(key, attr, w1, w2, side, lights, material, model, cm, pts, col, lit)
     for k in range(BLOCK_PIXELS):
-        if mask[k]:
-            ctile[base + k] = _phong_at(key, attr, w1[k], w2[k], side, lights, material, model, cm,
-                                        point, color, lit)
+        c = _phong_color(key, lit, k)
+        cblock[k] = c if mask[k] else cblock[k]
+
+
+@njit(forceinline=True, error_model="numpy")
+def _phong_pixel(key, attr, v1, v2, side, lights, material, model, cm, pts, col, lit):
+    """Per-pixel lighting of one fragment at barycentrics (v1, v2), packed (multisampling's small triangles)."""
+    _phong_point(key, attr, v1, v2, 0, pts, col)
+    shade_points(1, pts, col, side, lights, material, model, cm[side], lit)
+    return _phong_color(key, lit, 0)
+
+
+_phong_stage = _only_if(K.PHONG, _phong_block)
+
+
+# Phong fragments wait in a per-tile queue of POINTS (``queue`` holds their count and
+# side, ``qpix`` their pixels, ``pts``/``col`` their planes) and are lit together when it
+# is full, when the side changes and at the end of the tile: most triangles of a dense
+# mesh cover a pixel or two, and lit one at a time they ran scalar.  The depth test is
+# done before a fragment is queued and colours are written in queue order, so the
+# picture is the one immediate shading gives.
+
+
+@njit(cache=True, error_model="numpy")
+def _flush_phong(key, ctile, queue, qpix, pts, col, lights, material, model, cm):
+    """Light the queued fragments together and write their colours."""
+    n = queue[0]
+    side = queue[1]
+    lit = stack_empty(OUT_BUFFER, np.float64)
+    shade_points(n, pts, col, side, lights, material, model, cm[side], lit)
+    for k in range(n):
+        ctile[qpix[k]] = _phong_color(key, lit, k)
+    queue[0] = 0
+
+
+_flush_stage = _only_if(K.PHONG, _flush_phong)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _enqueue_phong(key, attr, v1, v2, p, side, queue, qpix, pts, col, ctile, lights, material, model, cm):
+    """Queue the Phong fragment of tile pixel ``p`` at barycentrics (v1, v2)."""
+    if queue[0] == POINTS or (queue[0] > 0 and queue[1] != side):
+        _flush_stage(key, ctile, queue, qpix, pts, col, lights, material, model, cm)
+    n = queue[0]
+    queue[1] = side
+    qpix[n] = p
+    _phong_point(key, attr, v1, v2, n, pts, col)
+    queue[0] = n + 1
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -197,116 +303,123 @@ def _clamp01(v):
     return min(max(v, np.float32(0.0)), np.float32(1.0))
 
 
-@njit(cache=True, error_model="numpy")
-def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, material, model, cm, point, vcolor,
-                   lit, texels, levels, tparams, env_color, tex_alpha, frag, ts, tt):
-    """Textured colour of the pixels that passed: fragment colour, then texture coordinates,
-    one level of detail per 2x2 quad (llvmpipe's rule), the sample, the texture environment.
+@njit(forceinline=True, error_model="numpy")
+def _environment(env, tex_alpha, tr, tg, tb, ta, fr, fg, fb, fa, env_color):
+    """GL's texture environment (GL 2.1 table 3.22) on a fragment colour and a texel: rgba."""
+    if not tex_alpha:
+        ta = np.float32(1.0)
+    if env == K.REPLACE:
+        return tr, tg, tb, (ta if tex_alpha else fa)
+    if env == K.DECAL:
+        return (fr * (np.float32(1.0) - ta) + tr * ta, fg * (np.float32(1.0) - ta) + tg * ta,
+                fb * (np.float32(1.0) - ta) + tb * ta, fa)
+    if env == K.BLEND:
+        return (fr * (np.float32(1.0) - tr) + env_color[0] * tr, fg * (np.float32(1.0) - tg) + env_color[1] * tg,
+                fb * (np.float32(1.0) - tb) + env_color[2] * tb, fa * ta)
+    return fr * tr, fg * tg, fb * tb, fa * ta  # MODULATE
 
-    ``tex`` (3, 3) holds s, t, q at vertex 0 and the differences to vertices 1 and 2; ``frag``
-    (64, 7) receives the fragment's primary rgba and secondary rgb.
+
+@njit(cache=True, error_model="numpy")
+def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, material, model, cm,
+                   texels, levels, tparams, env_color, tex_alpha):
+    """Textured colour of the pixels that passed: texture coordinates, one level of detail per
+    2x2 quad (llvmpipe's rule), the sample, the fragment colour, the texture environment.
+
+    ``tex`` (3, 3) holds s, t, q at vertex 0 and the differences to vertices 1 and 2.  Each
+    step is its own 64-pixel loop over stack buffers (``kernels.stack``): the sampling loop
+    gathers from the texels, and only stores that LLVM can prove private let it vectorise.
+    Coordinates and samples are computed for every pixel, covered or not (a quad's
+    derivatives need all four, and a loop without a branch vectorises); the samplers take
+    any coordinate, NaN and infinities included, to a texel inside the texture.
     """
     min_filter = (key >> K.TEX_MIN_SHIFT) & 7
     mag_filter = 1 if key & K.TEX_MAG_LINEAR else 0
     wrap_s = (key >> K.TEX_WRAP_S_SHIFT) & 3
     wrap_t = (key >> K.TEX_WRAP_T_SHIFT) & 3
     env = (key >> K.TEX_ENV_SHIFT) & 3
+    # Lambda only chooses between filters that differ.
+    needs_lod = min_filter >= T.NEAREST_MIPMAP_NEAREST or min_filter != mag_filter
+    ts = stack_empty(64, np.float32)
+    tt = stack_empty(64, np.float32)
     for k in range(BLOCK_PIXELS):
         v1 = w1[k]
         v2 = w2[k]
-        # Coordinates for every pixel, covered or not: a quad's derivatives need all four.
-        q = tex[0, 2] + v1 * tex[1, 2] + v2 * tex[2, 2]
-        inv_q = np.float32(1.0) / q
+        inv_q = np.float32(1.0) / (tex[0, 2] + v1 * tex[1, 2] + v2 * tex[2, 2])
         ts[k] = (tex[0, 0] + v1 * tex[1, 0] + v2 * tex[2, 0]) * inv_q
         tt[k] = (tex[0, 1] + v1 * tex[1, 1] + v2 * tex[2, 1]) * inv_q
-        for c in range(4, 7):
-            frag[k, c] = np.float32(0.0)
-        if not mask[k]:
-            continue
-        if key & K.PHONG:
-            _phong_light(key, attr, v1, v2, side, lights, material, model, cm, point, vcolor, lit)
+    tr = stack_empty(64, np.float32)
+    tg = stack_empty(64, np.float32)
+    tb = stack_empty(64, np.float32)
+    ta = stack_empty(64, np.float32)
+    for k in range(BLOCK_PIXELS):
+        lam = np.float32(0.0)
+        if needs_lod:
+            # llvmpipe's quad: its first pixel is the top-left one (GL rows run upward), then
+            # that pixel's right and lower neighbours.  Each pixel recomputes its quad's lambda.
+            k01 = (k & (6 * BLOCK + 6))
+            k00 = k01 + BLOCK
+            lam = T.quad_lod(ts[k00], tt[k00], ts[k00 + 1], tt[k00 + 1], ts[k01], tt[k01], tparams, True)
+        r, g, b, a = T.sample(texels, levels, tparams, ts[k], tt[k], lam, min_filter, mag_filter, wrap_s, wrap_t)
+        tr[k] = r
+        tg[k] = g
+        tb[k] = b
+        ta[k] = a
+    # The fragment's own colour: per-pixel lighting, interpolated, or the flat colour.
+    fr = stack_empty(64, np.float32)
+    fg = stack_empty(64, np.float32)
+    fb = stack_empty(64, np.float32)
+    fa = stack_empty(64, np.float32)
+    sr = stack_empty(64, np.float32)
+    sg = stack_empty(64, np.float32)
+    sb = stack_empty(64, np.float32)
+    if key & K.PHONG:
+        pts = stack_empty(POINT_BUFFER, np.float64)
+        col = stack_empty(COLOR_BUFFER, np.float64)
+        lit = stack_empty(OUT_BUFFER, np.float64)
+        _phong_points(key, attr, w1, w2, side, lights, material, model, cm, pts, col, lit)
+        for k in range(BLOCK_PIXELS):
             if key & K.PHONG_SEPARATE:
-                for c in range(3):
-                    frag[k, c] = _clamp01(np.float32(lit[c]))
-                    frag[k, 4 + c] = _clamp01(np.float32(lit[4 + c]))
+                fr[k] = _clamp01(np.float32(lit[k]))
+                fg[k] = _clamp01(np.float32(lit[POINTS + k]))
+                fb[k] = _clamp01(np.float32(lit[2 * POINTS + k]))
+                sr[k] = _clamp01(np.float32(lit[4 * POINTS + k]))
+                sg[k] = _clamp01(np.float32(lit[5 * POINTS + k]))
+                sb[k] = _clamp01(np.float32(lit[6 * POINTS + k]))
             else:
-                for c in range(3):
-                    frag[k, c] = _clamp01(np.float32(lit[c] + lit[4 + c]))
-            frag[k, 3] = _clamp01(np.float32(lit[3]))
+                fr[k] = _clamp01(np.float32(lit[k] + lit[4 * POINTS + k]))
+                fg[k] = _clamp01(np.float32(lit[POINTS + k] + lit[5 * POINTS + k]))
+                fb[k] = _clamp01(np.float32(lit[2 * POINTS + k] + lit[6 * POINTS + k]))
+            fa[k] = _clamp01(np.float32(lit[3 * POINTS + k]))
+    flat_r = np.float32(flat & np.uint32(255)) / np.float32(255.0)
+    flat_g = np.float32((flat >> np.uint32(8)) & np.uint32(255)) / np.float32(255.0)
+    flat_b = np.float32((flat >> np.uint32(16)) & np.uint32(255)) / np.float32(255.0)
+    flat_a = np.float32(flat >> np.uint32(24)) / np.float32(255.0)
+    # The secondary (specular) colour is added after texturing (GL_SEPARATE_SPECULAR_COLOR).
+    separate = (key & K.PHONG_SEPARATE) if key & K.PHONG else (key & K.TEX_SEPARATE)
+    for k in range(BLOCK_PIXELS):
+        v1 = w1[k]
+        v2 = w2[k]
+        s_r = np.float32(0.0)
+        s_g = np.float32(0.0)
+        s_b = np.float32(0.0)
+        if key & K.PHONG:
+            c_r, c_g, c_b, c_a = fr[k], fg[k], fb[k], fa[k]
+            if separate:
+                s_r, s_g, s_b = sr[k], sg[k], sb[k]
         elif key & K.INTERP_COLOR:
-            for c in range(4):
-                frag[k, c] = attr[0, c] + v1 * attr[1, c] + v2 * attr[2, c]
-            if key & K.TEX_SEPARATE:
-                for c in range(3):
-                    frag[k, 4 + c] = attr[0, 4 + c] + v1 * attr[1, 4 + c] + v2 * attr[2, 4 + c]
+            c_r = attr[0, 0] + v1 * attr[1, 0] + v2 * attr[2, 0]
+            c_g = attr[0, 1] + v1 * attr[1, 1] + v2 * attr[2, 1]
+            c_b = attr[0, 2] + v1 * attr[1, 2] + v2 * attr[2, 2]
+            c_a = attr[0, 3] + v1 * attr[1, 3] + v2 * attr[2, 3]
+            if separate:
+                s_r = attr[0, 4] + v1 * attr[1, 4] + v2 * attr[2, 4]
+                s_g = attr[0, 5] + v1 * attr[1, 5] + v2 * attr[2, 5]
+                s_b = attr[0, 6] + v1 * attr[1, 6] + v2 * attr[2, 6]
         else:
-            for c in range(4):
-                frag[k, c] = np.float32((flat >> np.uint32(8 * c)) & np.uint32(255)) / np.float32(255.0)
-    for jq in range(0, BLOCK, 2):
-        for iq in range(0, BLOCK, 2):
-            # llvmpipe's quad: first pixel top-left (GL rows run upward), then its right and lower neighbours.
-            k00 = (jq + 1) * BLOCK + iq
-            k10 = k00 + 1
-            k01 = jq * BLOCK + iq
-            lam = T.quad_lod(ts[k00], tt[k00], ts[k10], tt[k10], ts[k01], tt[k01], tparams, True)
-            for dj in range(2):
-                for di in range(2):
-                    k = (jq + dj) * BLOCK + iq + di
-                    if not mask[k]:
-                        continue
-                    tr, tg, tb, ta = T.sample(texels, levels, tparams, ts[k], tt[k], lam, min_filter, mag_filter,
-                                              wrap_s, wrap_t)
-                    if not tex_alpha:
-                        ta = np.float32(1.0)
-                    fr = frag[k, 0]
-                    fg = frag[k, 1]
-                    fb = frag[k, 2]
-                    fa = frag[k, 3]
-                    if env == K.REPLACE:
-                        r, g, b = tr, tg, tb
-                        a = ta if tex_alpha else fa
-                    elif env == K.DECAL:
-                        r = fr * (np.float32(1.0) - ta) + tr * ta
-                        g = fg * (np.float32(1.0) - ta) + tg * ta
-                        b = fb * (np.float32(1.0) - ta) + tb * ta
-                        a = fa
-                    elif env == K.BLEND:
-                        r = fr * (np.float32(1.0) - tr) + env_color[0] * tr
-                        g = fg * (np.float32(1.0) - tg) + env_color[1] * tg
-                        b = fb * (np.float32(1.0) - tb) + env_color[2] * tb
-                        a = fa * ta
-                    else:  # MODULATE
-                        r = fr * tr
-                        g = fg * tg
-                        b = fb * tb
-                        a = fa * ta
-                    # The secondary (specular) colour is added after texturing (GL_SEPARATE_SPECULAR_COLOR).
-                    cblock[k] = pack(r + frag[k, 4], g + frag[k, 5], b + frag[k, 6], a)
-
-
-def _only_if(bit, fn):
-    """``fn`` called with the key when the literal key has ``bit``; otherwise nothing, not even typed.
-
-    Numba types and compiles every branch of a function, also those a literal
-    key makes dead, and compiles each callee once per key; a guard made by
-    ``overload`` decides at typing time, so a variant without texturing never
-    compiles the texture block (a third of a variant's compile time).
-    """
-    def guard(key, *args):
-        raise NotImplementedError("only callable from jitted code")
-
-    @overload(guard, jit_options=dict(error_model="numpy"), prefer_literal=True)
-    def _guard(key, *args):
-        if isinstance(key, types.Literal) and not (key.literal_value & bit):
-            def skip(key, *args):
-                return None
-            return skip
-
-        def run(key, *args):
-            fn(key, *args)
-        return run
-
-    return guard
+            c_r, c_g, c_b, c_a = flat_r, flat_g, flat_b, flat_a
+        r, g, b, a = _environment(env, tex_alpha, tr[k], tg[k], tb[k], ta[k], c_r, c_g, c_b, c_a, env_color)
+        col = pack(r + s_r, g + s_g, b + s_b, a)
+        cblock[k] = col if mask[k] else cblock[k]
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -345,7 +458,7 @@ def _pixel_offset(x, y):
 @njit(cache=True, error_model="numpy")
 def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
-                    side, lights, material, model, cm, point, color, lit):
+                    side, lights, material, model, cm, queue, qpix, pts, col):
     """A triangle whose box is a few pixels: visit just those pixels, one by one.
 
     Most triangles of a dense mesh cover a pixel or none; a whole 8x8 block
@@ -376,7 +489,7 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
                 if key & K.PERSPECTIVE:
                     v1, v2 = _perspective(v1, v2, q0, dq1, dq2, q1, q2)
             if key & K.PHONG:
-                ctile[p] = _phong_at(key, attr, v1, v2, side, lights, material, model, cm, point, color, lit)
+                _enqueue_phong(key, attr, v1, v2, p, side, queue, qpix, pts, col, ctile, lights, material, model, cm)
             else:
                 ctile[p] = _color_at(key, attr, v1, v2, flat)
 
@@ -395,7 +508,6 @@ def _gather_attributes(attrs, v0, v1, v2, off, out):
 
 
 _texture_stage = _only_if(K.TEXTURE, _texture_block)
-_phong_stage = _only_if(K.PHONG, _phong_block)
 
 from .multisample import multisample_triangle  # noqa: E402  (multisample builds on the pieces above)
 
@@ -419,15 +531,14 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         w1 = np.empty(BLOCK_PIXELS, dtype=np.float32)
         w2 = np.empty(BLOCK_PIXELS, dtype=np.float32)
         attr_t = np.zeros((3, width), dtype=np.float32)
-        point = np.empty(7)
-        vcolor = np.ones(4)
-        lit = np.empty(7)
+        queue = np.zeros(2, dtype=np.int64)
+        qpix = np.empty(POINTS, dtype=np.int64)
+        pts = np.empty(POINT_BUFFER)
+        col = np.empty(COLOR_BUFFER)
+        lit = np.empty(OUT_BUFFER)
         pe = np.empty(PE_WIDTH)
         pf = np.empty(PF_WIDTH, dtype=np.float32)
         tex = np.zeros((3, 3), dtype=np.float32)
-        frag = np.empty((BLOCK_PIXELS, 7), dtype=np.float32)
-        ts = np.empty(BLOCK_PIXELS, dtype=np.float32)
-        tt = np.empty(BLOCK_PIXELS, dtype=np.float32)
         for n in range(tile_start[tile], tile_start[tile + 1]):
             t = tile_tris[n]
             x0 = max(bbox[t, 0] - ox, 0)
@@ -479,13 +590,13 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             if key & K.SAMPLES_MASK:
                 _multisample_stage(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                    za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, tex, flat,
-                                   side, lights, material, model, cm, point, vcolor, lit, texels, levels, tparams,
-                                   env_color, tex_alpha, w1, w2, pe, pf, frag, ts, tt)
+                                   side, lights, material, model, cm, pts, col, lit, texels, levels, tparams,
+                                   env_color, tex_alpha, w1, w2, pe, pf)
                 continue
             if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
                 _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                 za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
-                                side, lights, material, model, cm, point, vcolor, lit)
+                                side, lights, material, model, cm, queue, qpix, pts, col)
                 continue
             # An edge's largest and smallest values over a block are at the corners its gradient
             # points to and away from.
@@ -543,13 +654,17 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                         continue
                     if key & K.TEXTURE:
                         _texture_stage(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, tex, flat, side,
-                                       lights, material, model, cm, point, vcolor, lit, texels, levels, tparams,
-                                       env_color, tex_alpha, frag, ts, tt)
+                                       lights, material, model, cm, texels, levels, tparams, env_color, tex_alpha)
                     elif key & K.PHONG:
-                        _phong_stage(key, ctile, base, mask, w1, w2, attr_t, side, lights, material,
-                                     model, cm, point, vcolor, lit)
+                        for k in range(BLOCK_PIXELS):
+                            if mask[k]:
+                                _enqueue_phong(key, attr_t, w1[k], w2[k], base + k, side, queue, qpix, pts, col,
+                                               ctile, lights, material, model, cm)
                     else:
                         _color_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, flat)
+        if key & K.PHONG and not (key & K.TEXTURE):
+            if queue[0] > 0:
+                _flush_stage(key, ctile, queue, qpix, pts, col, lights, material, model, cm)
 
 
 @njit(cache=True)

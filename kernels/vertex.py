@@ -15,7 +15,9 @@ bounding boxes.
 import numpy as np
 from numba import njit, prange
 
-from .lighting import shade
+from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
+                       POINTS, shade_points)
+from .stack import stack_empty
 
 LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
 GUARD_LEFT, GUARD_RIGHT, GUARD_BOTTOM, GUARD_TOP, W_MIN = 64, 128, 256, 512, 1024
@@ -123,7 +125,6 @@ def classify(triangles, codes, out):
 
 
 NORMALS_AS_GIVEN, NORMALS_NORMALIZE, NORMALS_RESCALE = 0, 1, 2
-_CHUNKS = 64
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -164,6 +165,56 @@ def _eye_position(pos_object, i, m):
     return ex, ey, ez
 
 
+@njit(forceinline=True, error_model="numpy")
+def _light_chunk(start, stop, pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
+                 lights, material, model, cm, sides, separate, out, pts, col, lit):
+    """Vertices start..stop-1 (at most POINTS) lit together: gathered into plane buffers, shaded, clamped."""
+    n = stop - start
+    for k in range(n):
+        i = start + k
+        px, py, pz = _eye_position(pos_object, i, eye_from_object)
+        nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
+        pts[P_NX * POINTS + k] = nx
+        pts[P_NY * POINTS + k] = ny
+        pts[P_NZ * POINTS + k] = nz
+        pts[P_PX * POINTS + k] = px
+        pts[P_PY * POINTS + k] = py
+        pts[P_PZ * POINTS + k] = pz
+        for c in range(COLOR_PLANES):
+            col[c * POINTS + k] = colors[i, c]
+    width = 7 if separate else 4
+    for side in range(sides):
+        shade_points(n, pts, col, side, lights, material, model, cm[side], lit)
+        base = side * width
+        for k in range(n):
+            i = start + k
+            if separate:
+                for c in range(7):
+                    out[i, base + c] = min(max(lit[c * POINTS + k], 0.0), 1.0)
+            else:
+                for c in range(3):
+                    # Without separate specular GL adds it before clamping.
+                    out[i, base + c] = min(max(lit[c * POINTS + k] + lit[(4 + c) * POINTS + k], 0.0), 1.0)
+                out[i, base + 3] = min(max(lit[3 * POINTS + k], 0.0), 1.0)
+
+
+_GROUPS = 64  # prange iterations: each body call costs far more than a chunk of 64 vertices
+
+
+@njit(error_model="numpy")
+def _light_chunks(first, last, pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
+                  lights, material, model, cm, sides, separate, out):
+    """Chunks first..last-1 of POINTS vertices, with their buffers on this function's stack."""
+    pts = stack_empty(POINT_BUFFER, np.float64)
+    col = stack_empty(COLOR_BUFFER, np.float64)
+    lit = stack_empty(OUT_BUFFER, np.float64)
+    n = pos_object.shape[0]
+    for c in range(first, last):
+        _light_chunk(c * POINTS, min(n, (c + 1) * POINTS), pos_object, normals, colors, eye_from_object,
+                     normal_matrix, normal_mode, rescale, lights, material, model, cm, sides, separate, out,
+                     pts, col, lit)
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def light(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
           lights, material, model, cm, two_side, separate, out):
@@ -171,28 +222,16 @@ def light(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mo
 
     ``out`` (N, K): per lit side, rgba (plus specular rgb when ``separate``);
     the back side follows the front when ``two_side``.  ``cm`` (2,) holds the
-    colour-material masks of front and back.
+    colour-material masks of front and back.  Vertices are lit POINTS at a
+    time (``kernels.lighting.shade_points``).
     """
     n = pos_object.shape[0]
-    width = 7 if separate else 4
     sides = 2 if two_side else 1
-    for c in prange(_CHUNKS):
-        buf = np.empty(7)
-        for i in range(n * c // _CHUNKS, n * (c + 1) // _CHUNKS):
-            px, py, pz = _eye_position(pos_object, i, eye_from_object)
-            nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
-            col = colors[i]
-            for side in range(sides):
-                shade(nx, ny, nz, px, py, pz, side, lights, material, model, cm[side], col, buf)
-                base = side * width
-                if separate:
-                    for k in range(7):
-                        out[i, base + k] = min(max(buf[k], 0.0), 1.0)
-                else:
-                    for k in range(3):
-                        # Without separate specular GL adds it before clamping.
-                        out[i, base + k] = min(max(buf[k] + buf[4 + k], 0.0), 1.0)
-                    out[i, base + 3] = min(max(buf[3], 0.0), 1.0)
+    chunks = (n + POINTS - 1) // POINTS
+    for g in prange(_GROUPS):
+        _light_chunks(chunks * g // _GROUPS, chunks * (g + 1) // _GROUPS, pos_object, normals, colors,
+                      eye_from_object, normal_matrix, normal_mode, rescale, lights, material, model, cm, sides,
+                      separate, out)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")

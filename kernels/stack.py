@@ -1,0 +1,57 @@
+"""Small arrays on the stack, for per-block scratch that LLVM can prove private.
+
+A loop that gathers from an array of unknown bounds (texels) and stores into
+another heap array is not vectorised: LLVM cannot rule out that the two
+overlap.  An ``alloca`` never escapes the function, so stores into it alias
+nothing, and the same loop vectorises (PERF.md: texture loops, 5.5x).  Numba
+has no stack arrays; ``stack_empty(64, np.float32)`` makes one: an ``alloca``
+in the function's entry block (so a loop calling it allocates nothing),
+wrapped as a 1-D C-contiguous array that lives until the function returns.
+The size must be a literal integer; the array must not be returned.
+"""
+
+import numpy as np
+from llvmlite import ir
+from numba import carray, njit, types
+from numba.extending import intrinsic, overload
+
+ALIGN = 64  # one cache line, a 512-bit vector
+
+
+@intrinsic
+def _alloca(typingctx, count, dtype):
+    if not isinstance(count, types.IntegerLiteral):
+        return None
+    if isinstance(dtype, types.DType):
+        element = dtype.dtype
+    elif isinstance(dtype, types.NumberClass):
+        element = dtype.instance_type
+    else:
+        return None
+    n = count.literal_value
+
+    def codegen(context, builder, sig, args):
+        lty = context.get_data_type(element)
+        with builder.goto_entry_block():
+            ptr = builder.alloca(lty, size=ir.Constant(ir.IntType(64), n))
+            ptr.align = ALIGN
+        return ptr
+
+    return types.CPointer(element)(count, dtype), codegen
+
+
+def stack_empty(count, dtype):
+    """An uninitialised (count,) array of ``dtype``; plain NumPy outside jitted code."""
+    return np.empty(count, dtype=dtype)
+
+
+@overload(stack_empty, prefer_literal=True, jit_options=dict(forceinline=True))
+def _stack_empty(count, dtype):
+    if not isinstance(count, types.IntegerLiteral):
+        return None
+    n = count.literal_value
+
+    def impl(count, dtype):
+        return carray(_alloca(n, dtype), n)
+
+    return impl
