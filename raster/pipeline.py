@@ -35,6 +35,10 @@ from .framebuffer import Framebuffer
 from .state import DrawState
 from .texgen import texture_coordinates
 
+# Triangles set up, binned and rasterized at a time (raster.pipeline.draw): about 230 MB of
+# setup rows and bins at most, whatever the batch.
+CHUNK_TRIANGLES = 1 << 21
+
 # Window coordinates stay within +-2**16 pixels after clipping to the guard
 # band, which is what keeps setup's fixed-point arithmetic exact (kernels.setup).
 GUARD_PIXELS = float(1 << 16)
@@ -65,7 +69,11 @@ class _Workspace:
     """The vertex stage's and setup's arrays kept from draw to draw and grown as needed.
 
     A fresh 100 MB per frame for a 1M-triangle mesh costs its page faults
-    again every frame; reusing the memory does not.  Each thread has its own
+    again every frame; reusing the memory does not.  Vertex positions, lit
+    colours and converted indices live here too (a 500k-vertex transform
+    took 16 ms into fresh arrays and 7 ms into reused ones).  Arrays from
+    here are valid until the next draw on the same thread: nothing may keep
+    them.  Each thread has its own
     arrays: two threads rendering at once (a Dask worker's threads) must not
     grow or overwrite each other's while a kernel reads them.
     """
@@ -214,11 +222,11 @@ def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
     cols64 = cols.astype(np.float64)
     if lit.per_pixel:
         width = 11 if lit.color_material is not None else 7
-        attrs = np.empty((n, width), dtype=np.float32)
+        attrs = workspace.get("attrs", (n, width), np.float32)
         vertex.phong_attributes(pos, nrm, cols64, mv, nm, mode, rescale, lit.color_material is not None, attrs)
         return Shading(attrs, width, False, False, lights, material, model, cm)
     width = 7 if lit.separate_specular else 4
-    attrs = np.empty((n, width * (2 if lit.two_side else 1)), dtype=np.float32)
+    attrs = workspace.get("attrs", (n, width * (2 if lit.two_side else 1)), np.float32)
     vertex.light(pos, nrm, cols64, mv, nm, mode, rescale, lights, material, model, cm,
                  lit.two_side, lit.separate_specular, attrs)
     return Shading(attrs, width, lit.two_side, lit.separate_specular, lights, material, model, cm)
@@ -236,6 +244,11 @@ def _positions(positions) -> np.ndarray:
     return np.ascontiguousarray(pos)
 
 
+def _copy_into(out: np.ndarray, a: np.ndarray) -> np.ndarray:
+    np.copyto(out, a, casting="unsafe")  # integer to int64, checked for range by the caller
+    return out
+
+
 def _triangles(triangles, n: int) -> np.ndarray:
     tris = np.asarray(triangles)
     if tris.size == 0:
@@ -244,7 +257,8 @@ def _triangles(triangles, n: int) -> np.ndarray:
         raise ValueError(f"triangles must have shape (M, 3), got {tris.shape}")
     if not np.issubdtype(tris.dtype, np.integer):
         raise TypeError(f"triangles must be integers, got {tris.dtype}")
-    tris = np.ascontiguousarray(tris, dtype=np.int64)
+    if tris.dtype != np.int64 or not tris.flags.c_contiguous:
+        tris = _copy_into(workspace.get("triangles", tris.shape, np.int64), tris)
     lo, hi = tris.min(), tris.max()
     if lo < 0 or hi >= n:
         bad = int(np.flatnonzero(((tris < 0) | (tris >= n)).any(axis=1))[0])
@@ -292,7 +306,7 @@ def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
     clip space.  Returns (triangles, provoking, skip, pos_window, colors) for
     setup.
     """
-    cls = np.empty(len(tris), dtype=np.uint8)
+    cls = workspace.get("classes", (len(tris),), np.uint8)
     vertex.classify(tris, codes, cls)
     # A vertex whose clip position is not finite (NaN or infinite input, or finite input that
     # overflowed in the transforms) drops the triangles it belongs to, as Mesa drops them.  One sum
@@ -393,18 +407,23 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     varying = per_vertex or state.lighting is not None
     smooth = varying and state.shade_model == "smooth"
     samples_key = multisample_key(fb, state)
-    s = setup_triangles(tris, provoking, skip, pos_window, shading, rect, state, sample_reach(samples_key))
-    tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
-    tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
-    if len(tiles) == 0:
-        return
     key = feature_key(state, smooth, perspective, packed) | samples_key
     texels, levels, tparams = _NO_TEXTURE if packed is None else (packed.texels, packed.levels, packed.params)
     env_color = np.asarray(state.texture.env_color if packed is not None else (0, 0, 0, 0), dtype=np.float32)
     tex_alpha = bool(getattr(state.texture.texture, "has_alpha", True)) if packed is not None else True
     two_side = state.lighting is not None and state.lighting.two_side
     run = raster_kernel.rasterize if specialised else raster_kernel.rasterize_generic
-    run(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane, s.inv_area,
-        s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width, two_side, shading.lights,
-        shading.material, shading.model, shading.cm, tex_col, texels, levels, tparams, env_color, tex_alpha,
-        fb.color, fb.depth)
+    # Large batches go through setup, binning and raster a chunk at a time, in submission
+    # order: setup's rows (about 110 bytes a triangle) and the bins stay bounded.
+    for lo in range(0, len(tris), CHUNK_TRIANGLES):
+        hi = min(lo + CHUNK_TRIANGLES, len(tris))
+        s = setup_triangles(tris[lo:hi], provoking[lo:hi], skip[lo:hi], pos_window, shading, rect, state,
+                            sample_reach(samples_key))
+        tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
+        tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
+        if len(tiles) == 0:
+            continue
+        run(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane, s.inv_area,
+            s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width, two_side, shading.lights,
+            shading.material, shading.model, shading.cm, tex_col, texels, levels, tparams, env_color, tex_alpha,
+            fb.color, fb.depth)
