@@ -232,7 +232,7 @@ def _phong_color(key, lit, k):
     return pack(np.float32(r), np.float32(g), np.float32(b), np.float32(lit[3 * POINTS + k]))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(forceinline=True, error_model="numpy")
 def _color_block(key, cblock, mask, w1, w2, attr, flat):
     """Gouraud or flat colour of the pixels that passed (a second, vectorisable loop)."""
     for k in range(BLOCK_PIXELS):
