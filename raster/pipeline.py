@@ -73,9 +73,9 @@ class _Workspace:
     colours and converted indices live here too (a 500k-vertex transform
     took 16 ms into fresh arrays and 7 ms into reused ones).  Arrays from
     here are valid until the next draw on the same thread: nothing may keep
-    them.  Each thread has its own
-    arrays: two threads rendering at once (a Dask worker's threads) must not
-    grow or overwrite each other's while a kernel reads them.
+    them.  Each thread has its own arrays: two threads rendering at once (a
+    Dask worker's threads) must not grow or overwrite each other's while a
+    kernel reads them.
     """
 
     def __init__(self):
