@@ -35,6 +35,7 @@ GROUPS = {
     "large": "Large mesh",
     "models": "Real models (trimesh files to raster.models.Model)",
     "specialised": "Specialised against generic kernel",
+    "antialias": "Anti-aliasing (samples per pixel, multisampling against supersampling)",
     "outputs": "Outputs beside colour (raster.render outputs=...)",
     "compile": "Compile time (fresh process)",
     "memory": "Peak memory (resident set, fresh process)",
