@@ -54,6 +54,15 @@ def _bits_f64(typingctx, b):
 
 
 @njit(**_PIECE)
+def _horner(terms, x):
+    """sum(terms[k] * x**k), highest term first (a constant-length loop LLVM unrolls)."""
+    p = terms[len(terms) - 1]
+    for k in range(len(terms) - 2, -1, -1):
+        p = p * x + terms[k]
+    return p
+
+
+@njit(**_PIECE)
 def log2_normal(x):
     """log2 of a positive, normal, finite float64."""
     bits = _f64_bits(x)
@@ -64,15 +73,7 @@ def log2_normal(x):
     e = e + 1.0 if big else e
     s = (m - 1.0) / (m + 1.0)
     s2 = s * s
-    p = _LOG_TERMS[8]
-    p = p * s2 + _LOG_TERMS[7]
-    p = p * s2 + _LOG_TERMS[6]
-    p = p * s2 + _LOG_TERMS[5]
-    p = p * s2 + _LOG_TERMS[4]
-    p = p * s2 + _LOG_TERMS[3]
-    p = p * s2 + _LOG_TERMS[2]
-    p = p * s2 + _LOG_TERMS[1]
-    p = p * s2 + _LOG_TERMS[0]
+    p = _horner(_LOG_TERMS, s2)
     return e + 2.0 * s * p * _LOG2E
 
 
@@ -83,21 +84,7 @@ def exp2(t):
     t = t if t < _EXP_LIMIT else _EXP_LIMIT
     k = np.floor(t + 0.5)
     g = (t - k) * _LN2  # |g| <= ln(2) / 2
-    p = _EXP_TERMS[14]
-    p = p * g + _EXP_TERMS[13]
-    p = p * g + _EXP_TERMS[12]
-    p = p * g + _EXP_TERMS[11]
-    p = p * g + _EXP_TERMS[10]
-    p = p * g + _EXP_TERMS[9]
-    p = p * g + _EXP_TERMS[8]
-    p = p * g + _EXP_TERMS[7]
-    p = p * g + _EXP_TERMS[6]
-    p = p * g + _EXP_TERMS[5]
-    p = p * g + _EXP_TERMS[4]
-    p = p * g + _EXP_TERMS[3]
-    p = p * g + _EXP_TERMS[2]
-    p = p * g + _EXP_TERMS[1]
-    p = p * g + _EXP_TERMS[0]
+    p = _horner(_EXP_TERMS, g)
     ki = np.int64(k)
     # 2 ** k from its exponent bits inside the normal range; 0 below it (no subnormals), inf above.
     scale = _bits_f64((min(max(ki, -1023), 1024) + 1023) << 52)
