@@ -37,6 +37,7 @@ GROUPS = {
     "specialised": "Specialised against generic kernel",
     "antialias": "Anti-aliasing (samples per pixel, multisampling against supersampling)",
     "outputs": "Outputs beside colour (raster.render outputs=...)",
+    "antialias": "Anti-aliasing (raster.render samples=, antialias=)",
     "compile": "Compile time (fresh process)",
     "memory": "Peak memory (resident set, fresh process)",
 }

@@ -105,6 +105,12 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
     n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
     offsets = _offsets(key)
+    # How far an edge can rise from the centre to a sample: a pixel below that on some edge has no
+    # sample inside (most pixels of the widened box of a small triangle), and is skipped at once.
+    reach = 0 if key & K.SAMPLES_AT_CENTRE else REACH[(key >> K.SAMPLES_SHIFT) & 3]
+    r0 = (abs(a0 >> 8) + abs(b0 >> 8)) * reach
+    r1 = (abs(a1 >> 8) + abs(b1 >> 8)) * reach
+    r2 = (abs(a2 >> 8) + abs(b2 >> 8)) * reach
     for y in range(y0, y1 + 1):
         py = oy + y
         for x in range(x0, x1 + 1):
@@ -112,6 +118,8 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
             e0 = a0 * px + b0 * py + c0
             e1 = a1 * px + b1 * py + c1
             e2 = a2 * px + b2 * py + c2
+            if e0 + r0 < 0 or e1 + r1 < 0 or e2 + r2 < 0:
+                continue
             p = R._pixel_offset(x, y)
             passed = 0
             for s in range(n):
