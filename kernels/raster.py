@@ -347,19 +347,22 @@ def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, mat
         inv_q = np.float32(1.0) / (tex[0, 2] + v1 * tex[1, 2] + v2 * tex[2, 2])
         ts[k] = (tex[0, 0] + v1 * tex[1, 0] + v2 * tex[2, 0]) * inv_q
         tt[k] = (tex[0, 1] + v1 * tex[1, 1] + v2 * tex[2, 1]) * inv_q
+    # One lambda per 2x2 quad, llvmpipe's: from the quad's first pixel, the top-left one
+    # (GL rows run upward), to its right and lower neighbours.
+    lam = stack_empty(16, np.float32)
+    for q in range(16):
+        k01 = (q >> 2) * 2 * BLOCK + (q & 3) * 2
+        k00 = k01 + BLOCK
+        lam[q] = (T.quad_lod(ts[k00], tt[k00], ts[k00 + 1], tt[k00 + 1], ts[k01], tt[k01], tparams, True)
+                  if needs_lod else np.float32(0.0))
     tr = stack_empty(64, np.float32)
     tg = stack_empty(64, np.float32)
     tb = stack_empty(64, np.float32)
     ta = stack_empty(64, np.float32)
     for k in range(BLOCK_PIXELS):
-        lam = np.float32(0.0)
-        if needs_lod:
-            # llvmpipe's quad: its first pixel is the top-left one (GL rows run upward), then
-            # that pixel's right and lower neighbours.  Each pixel recomputes its quad's lambda.
-            k01 = (k & (6 * BLOCK + 6))
-            k00 = k01 + BLOCK
-            lam = T.quad_lod(ts[k00], tt[k00], ts[k00 + 1], tt[k00 + 1], ts[k01], tt[k01], tparams, True)
-        r, g, b, a = T.sample(texels, levels, tparams, ts[k], tt[k], lam, min_filter, mag_filter, wrap_s, wrap_t)
+        quad = ((k >> 4) << 2) | ((k & 7) >> 1)
+        r, g, b, a = T.sample(texels, levels, tparams, ts[k], tt[k], lam[quad], min_filter, mag_filter, wrap_s,
+                              wrap_t)
         tr[k] = r
         tg[k] = g
         tb[k] = b
