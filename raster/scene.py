@@ -478,7 +478,7 @@ def render(scene, camera: Camera | None = None, width: int = 640, height: int = 
         camera = scene.camera(aspect) if isinstance(scene, Model) else Camera.framing(scene.bounds(), aspect=aspect)
     if not isinstance(camera, Camera):
         raise TypeError(f"camera must be a raster.Camera, got {type(camera).__name__}")
-    bg = np.asarray(background, dtype=np.float64)
+    bg = _asarray("background", background, np.float64)
     if bg.shape not in ((3,), (4,)) or not np.all(np.isfinite(bg)):
         raise ValueError(f"background must be 3 or 4 finite floats, got {background!r}")
     if bg.shape == (3,):

@@ -361,3 +361,12 @@ def test_gl_non_finite_array_vertices_match_mesa():
     # Something was dropped and something drawn: of the 10 triangles, those using vertex 5 or 8 (5 of them).
     drawn = (color[..., :3].astype(int) != [26, 26, 51]).any(-1).sum()
     assert 300 < drawn < 0.8 * 64 * 48
+
+
+@pytest.mark.parametrize("background, error", [("red", TypeError), ([1, "x", 0], TypeError),
+                                               ((1, 0), ValueError), ((1, 0, float("nan")), ValueError)])
+def test_render_background_is_named(background, error):
+    mesh = raster.Mesh(np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]), [[0, 1, 2]])
+    camera = raster.Camera.look_at((0.0, 0.0, 3.0), (0.0, 0.0, 0.0))
+    with pytest.raises(error, match="background"):
+        raster.render(mesh, camera, 8, 8, background=background)
