@@ -359,14 +359,8 @@ def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, mat
     tg = stack_empty(64, np.float32)
     tb = stack_empty(64, np.float32)
     ta = stack_empty(64, np.float32)
-    for k in range(BLOCK_PIXELS):
-        quad = ((k >> 4) << 2) | ((k & 7) >> 1)
-        r, g, b, a = T.sample(texels, levels, tparams, ts[k], tt[k], lam[quad], min_filter, mag_filter, wrap_s,
-                              wrap_t)
-        tr[k] = r
-        tg[k] = g
-        tb[k] = b
-        ta[k] = a
+    T.sample_block_split(texels, levels, tparams, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s,
+                         wrap_t)
     # The fragment's own colour: per-pixel lighting, interpolated, or the flat colour.
     fr = stack_empty(64, np.float32)
     fg = stack_empty(64, np.float32)

@@ -125,13 +125,15 @@ def _texel_jit(texels, k):
 
         return rows
 
+    # Each byte through int32: a uint32 converts to float32 by way of int64, which took
+    # the vectorised loop to 64-bit lanes (vpmovzxdq + vcvtqq2ps) for every channel.
     def rgba8(texels, k):
         v = texels[k]
         return (
-            np.float32(v & np.uint32(0xFF)) * _INV255,
-            np.float32((v >> np.uint32(8)) & np.uint32(0xFF)) * _INV255,
-            np.float32((v >> np.uint32(16)) & np.uint32(0xFF)) * _INV255,
-            np.float32(v >> np.uint32(24)) * _INV255,
+            np.float32(np.int32(v & np.uint32(0xFF))) * _INV255,
+            np.float32(np.int32((v >> np.uint32(8)) & np.uint32(0xFF))) * _INV255,
+            np.float32(np.int32((v >> np.uint32(16)) & np.uint32(0xFF))) * _INV255,
+            np.float32(np.int32(v >> np.uint32(24))) * _INV255,
         )
 
     return rgba8
@@ -463,19 +465,36 @@ def levels_linear(lam, base, q):
     return d1, np.int32(d1 + 1), lam - fl
 
 
-@njit(**_PIECE)
-def select_levels(lam, params, min_filter, mag_filter):
-    """What lambda asks of a filter pair: (d1, d2, f, linear), without branching on lambda.
+# Which side of the switch-over a lambda is known to be on.  EITHER decides per
+# lambda; the raster kernel passes MINIFIED or MAGNIFIED for a block whose quads
+# all fall on one side, so that a filter pair with a nearest and a linear member
+# runs one filter there instead of both (a branch-free loop computes both).
+EITHER, MINIFIED, MAGNIFIED = 0, 1, 2
 
-    Sample level d1 (and d2, blended by f, for the *_MIPMAP_LINEAR filters)
-    with bilinear filtering if ``linear``, else nearest.  Magnification
-    (lambda <= c) is level base, weight 0, the magnification filter.  One
-    call per quad serves all four pixels of a quad.
-    """
+
+@njit(**_PIECE)
+def filter_linear(min_filter):
+    """Whether a minification filter filters bilinearly within a level."""
+    return min_filter == LINEAR or min_filter == LINEAR_MIPMAP_NEAREST or min_filter == LINEAR_MIPMAP_LINEAR
+
+
+@njit(**_PIECE)
+def is_magnified(lam, params):
+    """lambda <= c: the magnification filter (NaN is minified)."""
+    return lam <= params[P_SWITCH]
+
+
+@njit(**_PIECE)
+def select_levels_on(lam, params, min_filter, mag_filter, side):
+    """``select_levels`` with ``side`` (EITHER, MINIFIED, MAGNIFIED) known beforehand."""
     base = np.int32(params[P_BASE_LEVEL])
-    mag = lam <= params[P_SWITCH]
-    linear = (mag_filter == LINEAR) if mag else (min_filter == LINEAR or min_filter == LINEAR_MIPMAP_NEAREST
-                                                 or min_filter == LINEAR_MIPMAP_LINEAR)
+    if side == MINIFIED:
+        mag = False
+    elif side == MAGNIFIED:
+        mag = True
+    else:
+        mag = is_magnified(lam, params)
+    linear = (mag_filter == LINEAR) if mag else filter_linear(min_filter)
     if min_filter == NEAREST_MIPMAP_NEAREST or min_filter == LINEAR_MIPMAP_NEAREST:
         d = level_nearest(lam, base, np.int32(params[P_MAX_LEVEL]))
         d1 = base if mag else d
@@ -489,12 +508,85 @@ def select_levels(lam, params, min_filter, mag_filter):
 
 
 @njit(**_PIECE)
-def sample(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t):
-    """The texture's colour at (s, t) for a given lambda: rgba float32 (GL 2.1 3.8.8-3.8.9)."""
-    d1, d2, f, linear = select_levels(lam, params, min_filter, mag_filter)
+def select_levels(lam, params, min_filter, mag_filter):
+    """What lambda asks of a filter pair: (d1, d2, f, linear), without branching on lambda.
+
+    Sample level d1 (and d2, blended by f, for the *_MIPMAP_LINEAR filters)
+    with bilinear filtering if ``linear``, else nearest.  Magnification
+    (lambda <= c) is level base, weight 0, the magnification filter.  One
+    call per quad serves all four pixels of a quad.
+    """
+    return select_levels_on(lam, params, min_filter, mag_filter, EITHER)
+
+
+@njit(**_PIECE)
+def sample_on(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t, side):
+    """``sample`` with ``side`` (EITHER, MINIFIED, MAGNIFIED) known beforehand."""
+    d1, d2, f, linear = select_levels_on(lam, params, min_filter, mag_filter, side)
     r1, g1, b1, a1 = sample_level(texels, levels, params, d1, s, t, linear, wrap_s, wrap_t)
     if min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR:
         r2, g2, b2, a2 = sample_level(texels, levels, params, d2, s, t, linear, wrap_s, wrap_t)
         f1 = _ONE - f
         return f1 * r1 + f * r2, f1 * g1 + f * g2, f1 * b1 + f * b2, f1 * a1 + f * a2
     return r1, g1, b1, a1
+
+
+@njit(**_PIECE)
+def sample(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t):
+    """The texture's colour at (s, t) for a given lambda: rgba float32 (GL 2.1 3.8.8-3.8.9)."""
+    return sample_on(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t, EITHER)
+
+
+# ---------------------------------------------------------------------------
+# A block of 8x8 pixels, one lambda per 2x2 quad.
+
+
+@njit(**_PIECE)
+def quad_of(k):
+    """The 2x2 quad (0..15, row-major over the block) of pixel k of an 8x8 block."""
+    return ((k >> 4) << 2) | ((k & 7) >> 1)
+
+
+@njit(**_PIECE)
+def sample_block(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s, wrap_t,
+                 side):
+    """Sample 64 pixels at (ts, tt) with their quads' lambdas into (tr, tg, tb, ta).
+
+    A branch-free loop over every pixel; the outputs must be stack buffers
+    (``kernels.stack``) for it to vectorise.
+    """
+    for k in range(64):
+        r, g, b, a = sample_on(texels, levels, params, ts[k], tt[k], lam[quad_of(k)], min_filter, mag_filter,
+                               wrap_s, wrap_t, side)
+        tr[k] = r
+        tg[k] = g
+        tb[k] = b
+        ta[k] = a
+
+
+@njit(**_PIECE)
+def sample_block_split(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s,
+                       wrap_t):
+    """``sample_block``, but where one filter of the pair is nearest and the other linear, a block whose
+    quads are all minified (or all magnified) runs that one filter only.
+
+    Without the split the vectorised loop computes both filters for every
+    pixel and selects; a full-screen minified plane under GL_NEAREST (and a
+    bilinear magnification filter, GL's default) paid for bilinear filtering.
+    """
+    if filter_linear(min_filter) == (mag_filter == LINEAR):
+        sample_block(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s, wrap_t,
+                     EITHER)
+        return
+    magnified = 0
+    for q in range(16):
+        magnified += np.int32(is_magnified(lam[q], params))
+    if magnified == 0:
+        sample_block(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s, wrap_t,
+                     MINIFIED)
+    elif magnified == 16:
+        sample_block(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s, wrap_t,
+                     MAGNIFIED)
+    else:
+        sample_block(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s, wrap_t,
+                     EITHER)
