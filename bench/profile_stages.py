@@ -4,6 +4,7 @@
     python -m bench.profile_stages --triangles 100000 --size 1920x1080 --frames 20
     python -m bench.profile_stages --scene fill-back-to-front
     python -m bench.profile_stages --scene cubes --triangles 1000   # 1,000 cube draws through raster.gl
+    python -m bench.profile_stages --scene lit --triangles 1000     # the lit torus through raster.gl
 
 Nothing in ``raster/`` or ``kernels/`` is edited: while a ``StageTimer`` is
 active, every function defined in ``raster.pipeline`` is replaced (as a
@@ -170,13 +171,15 @@ def make_scene(scene: str, width: int, height: int, triangles: int):
         return scenes.RasterFill(width, height, 32, scene[5:].replace("-", "_"))
     if scene == "cubes":  # the 1,000 small draws through raster.gl (``--triangles`` is the cube count)
         return scenes.RasterGL(scenes.cubes_frame, scenes.cubes_setup, width, height, (triangles,))
-    raise SystemExit(f"unknown scene {scene!r}: torus, fill-back-to-front, fill-front-to-back, cubes")
+    if scene == "lit":  # the lit Gouraud torus through raster.gl
+        return scenes.RasterGL(scenes.lit_mesh_frame, scenes.lit_mesh_setup, width, height, (triangles,))
+    raise SystemExit(f"unknown scene {scene!r}: torus, fill-back-to-front, fill-front-to-back, cubes, lit")
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m bench.profile_stages", description=__doc__.split("\n\n")[0])
     p.add_argument("--scene", default="torus", help="torus (default), fill-back-to-front, fill-front-to-back, "
-                   "cubes (--triangles cubes drawn through raster.gl)")
+                   "cubes (--triangles cubes drawn through raster.gl), lit (the lit torus through raster.gl)")
     p.add_argument("--triangles", type=int, default=1_000_000)
     p.add_argument("--size", default="512x512", help="WIDTHxHEIGHT (default 512x512)")
     p.add_argument("--frames", type=int, default=10)

@@ -49,6 +49,9 @@ def _fixed_offsets(n: int) -> np.ndarray:
 OFFSETS = np.stack([_fixed_offsets(n) for n in COUNTS])  # (4, 16, 2) int64, indexed by code
 # How far (fixed-point units, per axis) a sample lies from its pixel centre at most: setup's box reach.
 REACH = tuple(int(np.abs(OFFSETS[code]).max()) for code in range(len(COUNTS)))
+# Boxes up to this many pixels take the pixel-by-pixel path (kernels.raster takes larger ones at one
+# sample; here each pixel tests all its samples, and larger boxes were not measured).
+SMALL_TRIANGLE_PIXELS = 16
 
 
 def code_of(samples: int) -> int:
@@ -206,7 +209,7 @@ def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, 
                          lights, material, model, cm, pts, col, lit, texels, levels, tparams, env_color,
                          tex_alpha, w1, w2, pe, pf):
     """One triangle over one tile of a multisample buffer (the arguments are kernels.raster's locals)."""
-    if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= R.SMALL_TRIANGLE_PIXELS:
+    if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
         _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                         za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
                         side, lights, material, model, cm, pts, col, lit)

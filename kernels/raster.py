@@ -13,7 +13,7 @@ folds away, so a variant contains only the pieces its scene uses.
 """
 
 import numpy as np
-from numba import literally, njit, prange, types
+from numba import get_num_threads, literally, njit, prange, types
 from numba.extending import overload
 
 from . import key as K
@@ -459,18 +459,23 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
     """A triangle whose box is a few pixels: visit just those pixels, one by one.
 
     Most triangles of a dense mesh cover a pixel or none; a whole 8x8 block
-    per triangle would cost far more than the triangle does.
+    per triangle would cost far more than the triangle does.  A row ends
+    where the triangle's span on it ends: a triangle is convex.
     """
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
     for y in range(y0, y1 + 1):
         py = oy + y
+        entered = False
         for x in range(x0, x1 + 1):
             px = ox + x
             e0 = a0 * px + b0 * py + c0
             e1 = a1 * px + b1 * py + c1
             e2 = a2 * px + b2 * py + c2
             if (e0 | e1 | e2) < 0:
+                if entered:
+                    break  # a triangle is convex: past its span, the row has no more of it
                 continue
+            entered = True
             p = _pixel_offset(x, y)
             z = min(max(np.float32(za * px + zb * py + zc), np.float32(0.0)), np.float32(1.0))
             if key & K.DEPTH_TEST:
@@ -491,7 +496,11 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
                 ctile[p] = _color_at(key, attr, v1, v2, flat)
 
 
-SMALL_TRIANGLE_PIXELS = 16  # boxes up to this many pixels take the pixel-by-pixel path
+# Boxes up to this many pixels take the pixel-by-pixel path.  A dense mesh's triangles cover a
+# few pixels each: the 8x8 blocks around one of a 30-pixel box evaluate about 180 (100k torus at
+# 1920x1080, one thread: 31.3 ms of raster at 16 pixels, 23.8 ms at 128, 23.6 at 256; the 1k
+# torus, whose boxes are larger, 1.47 ms at 16, 1.48 at 128, 1.65 at 256).
+SMALL_TRIANGLE_PIXELS = 128
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -677,27 +686,43 @@ def _entry(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zp
 _variants = {}
 
 
-def rasterize(key, *args):
-    """Run the variant for ``key``.
+def _balanced(tiles):
+    """The tiles dealt out in turn to the threads: each gets a thread's share of every region.
+
+    ``prange`` gives each thread one contiguous run of the list, and the
+    tiles of a run are one band of the screen; a mesh is seldom spread
+    evenly over the bands (the 100k torus at 512x512: 41 % and 59 % of its
+    covered pixels in the two halves).  Neighbouring tiles cost about the
+    same, so every k-th tile to a thread evens the runs (50 / 50 there).
+    """
+    n = get_num_threads()
+    if n == 1 or len(tiles) <= n:
+        return tiles
+    return np.concatenate([tiles[k::n] for k in range(n)])
+
+
+def rasterize(key, tiles, *args):
+    """Run the variant for ``key`` (``tiles`` in any order: each is drawn by one thread).
 
     Calling ``_entry`` from Python makes Numba retry the call with the key as
     a literal every time (about 10 ms); so the first call per key goes through
     it, and later calls go straight to that variant's compiled entry point.
     The arguments' types never change (``raster.pipeline`` fixes them).
     """
+    tiles = _balanced(tiles)
     fn = _variants.get(key)
     if fn is not None:
-        return fn(key, *args)
-    _entry(key, *args)
+        return fn(key, tiles, *args)
+    _entry(key, tiles, *args)
     for sig, cres in _entry.overloads.items():
         if getattr(sig[0], "literal_value", None) == key:
             _variants[key] = cres.entry_point
     return None
 
 
-def rasterize_generic(key, *args):
+def rasterize_generic(key, tiles, *args):
     """The same kernel with ``key`` an ordinary int64: every feature compiled in, chosen at run time.
 
     Only for measuring what specialisation buys (bench); results are identical.
     """
-    raster_tiles(key, *args)
+    raster_tiles(key, _balanced(tiles), *args)
