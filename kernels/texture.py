@@ -44,6 +44,8 @@ from llvmlite import ir
 from numba import njit, types
 from numba.extending import intrinsic, overload
 
+from .stack import stack_empty
+
 # Filters, in GL's order: GL_NEAREST_MIPMAP_NEAREST + i is code 2 + i.
 NEAREST, LINEAR = 0, 1
 NEAREST_MIPMAP_NEAREST, LINEAR_MIPMAP_NEAREST = 2, 3
@@ -538,6 +540,125 @@ def sample(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wr
 
 
 # ---------------------------------------------------------------------------
+# RGBA8 filtering in 8.8 fixed point, llvmpipe's way (its AoS sampler, used for
+# 8-bit formats under GL_REPEAT and GL_CLAMP_TO_EDGE): texel coordinates with 8
+# fractional bits, rounded to nearest; weights of 8 bits; bilinear as three 1-D
+# lerps, trilinear one more between the levels with weight trunc(256 f); each lerp
+# rounds to 8 bits as llvmpipe's pmulhrsw does.  The bench's textured scenes then
+# come out bit-identical to llvmpipe's (the float sampler was 1 LSB off on a third
+# of their pixels).  Two channels share a 32-bit lane (0x00FF00FF), so a lerp of
+# all four is two multiply-adds per weight instead of sixteen float operations.
+
+_LOW = np.uint32(0x00FF00FF)
+_HIGH = np.uint32(0xFF00FF00)
+_ROUND = np.uint32(0x00800080)  # 128 in each 16-bit field
+
+
+def packed_fixed(texels, wrap_s, wrap_t):
+    """Whether ``sample_packed_on`` serves this texture and wrap pair (RGBA8, REPEAT or CLAMP_TO_EDGE)."""
+    simple = (REPEAT, CLAMP_TO_EDGE)
+    return texels.ndim == 1 and wrap_s in simple and wrap_t in simple
+
+
+@overload(packed_fixed, jit_options=_PIECE)
+def _packed_fixed_jit(texels, wrap_s, wrap_t):
+    if texels.ndim != 1:
+        return lambda texels, wrap_s, wrap_t: False
+
+    def rgba8(texels, wrap_s, wrap_t):
+        return ((wrap_s == REPEAT or wrap_s == CLAMP_TO_EDGE)
+                and (wrap_t == REPEAT or wrap_t == CLAMP_TO_EDGE))
+
+    return rgba8
+
+
+def texel_packed(texels, k):
+    """Texel k as packed RGBA8 (only RGBA8 textures are sampled packed)."""
+    return np.uint32(texels[k])
+
+
+@overload(texel_packed, jit_options=_PIECE)
+def _texel_packed_jit(texels, k):
+    if texels.ndim != 1:
+        return lambda texels, k: np.uint32(0)  # never called: packed_fixed is False
+    return lambda texels, k: np.uint32(texels[k])
+
+
+@njit(**_PIECE)
+def lerp_packed(p0, p1, w):
+    """p0 + (p1 - p0) w / 256 per 8-bit channel of two packed RGBA8, w in [0, 255], rounded.
+
+    As (p0 (256 - w) + p1 w + 128) >> 8, which is llvmpipe's
+    p0 + (((p1 - p0) w + 128) >> 8); each 16-bit field holds at most
+    255 * 256 + 128, so channels never carry into each other.
+    """
+    w = np.uint32(w)
+    iw = np.uint32(256) - w
+    rb = (((p0 & _LOW) * iw + (p1 & _LOW) * w + _ROUND) >> np.uint32(8)) & _LOW
+    ag = (((p0 >> np.uint32(8)) & _LOW) * iw + ((p1 >> np.uint32(8)) & _LOW) * w + _ROUND) & _HIGH
+    return rb | ag
+
+
+@njit(**_PIECE)
+def linear_fixed(s, size, mode):
+    """(i0, i1, weight) of llvmpipe's fixed-point bilinear footprint: u = round(256 s size) - 128,
+    i0 = u >> 8 and the weight u & 255, wrapped (REPEAT or CLAMP_TO_EDGE)."""
+    s = reduce_coord(s, mode)
+    u = np.int32(np.rint(s * np.float32(np.int32(size) * np.int32(256)))) - np.int32(128)
+    i0 = u >> np.int32(8)
+    w = u & np.int32(255)
+    if mode == REPEAT:
+        return wrap_repeat(i0, size), wrap_repeat(np.int32(i0 + 1), size), w
+    return wrap_clamp_to_edge(i0, size), wrap_clamp_to_edge(np.int32(i0 + 1), size), w
+
+
+@njit(**_PIECE)
+def level_packed(texels, offset, width, height, s, t, linear, wrap_s, wrap_t):
+    """Nearest or fixed-point bilinear filtering of the level at ``offset``: packed RGBA8."""
+    if linear:
+        i0, i1, ws = linear_fixed(s, width, wrap_s)
+        j0, j1, wt = linear_fixed(t, height, wrap_t)
+        p00 = texel_packed(texels, texel_index(offset, width, i0, j0))
+        p10 = texel_packed(texels, texel_index(offset, width, i1, j0))
+        p01 = texel_packed(texels, texel_index(offset, width, i0, j1))
+        p11 = texel_packed(texels, texel_index(offset, width, i1, j1))
+        return lerp_packed(lerp_packed(p00, p10, ws), lerp_packed(p01, p11, ws), wt)
+    i = nearest_index(s, width, wrap_s)
+    j = nearest_index(t, height, wrap_t)
+    return texel_packed(texels, texel_index(offset, width, i, j))
+
+
+@njit(**_PIECE)
+def sample_level_packed(texels, levels, level, s, t, linear, wrap_s, wrap_t):
+    """``level_packed`` of mip level ``level``."""
+    row = np.uint32(level)
+    return level_packed(texels, levels[row, 0], levels[row, 1], levels[row, 2], s, t, linear, wrap_s, wrap_t)
+
+
+@njit(**_PIECE)
+def sample_packed_on(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t, side):
+    """``sample_on`` for RGBA8 in llvmpipe's fixed point: packed RGBA8 (see ``packed_fixed``)."""
+    d1, d2, f, linear = select_levels_on(lam, params, min_filter, mag_filter, side)
+    p1 = sample_level_packed(texels, levels, d1, s, t, linear, wrap_s, wrap_t)
+    if min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR:
+        p2 = sample_level_packed(texels, levels, d2, s, t, linear, wrap_s, wrap_t)
+        return lerp_packed(p1, p2, mip_weight(f))
+    return p1
+
+
+@njit(**_PIECE)
+def mip_weight(f):
+    """llvmpipe's 8-bit weight of the second level: trunc(256 f)."""
+    return np.int32(f * np.float32(256.0))
+
+
+@njit(**_PIECE)
+def unorm8(p, shift):
+    """Channel ``shift`` // 8 of packed RGBA8 as a float32 in [0, 1]."""
+    return np.float32(np.int32((p >> np.uint32(shift)) & np.uint32(0xFF))) * _INV255
+
+
+# ---------------------------------------------------------------------------
 # A block of 8x8 pixels, one lambda per 2x2 quad.
 
 
@@ -548,13 +669,63 @@ def quad_of(k):
 
 
 @njit(**_PIECE)
+def sample_block_one_level(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s,
+                           wrap_t, side):
+    """``sample_block`` of a mipmapped RGBA8 texture whose 16 quads all take the same levels (most blocks):
+    the level rows are read once, and a pixel gathers only its quad's weight.  False (nothing written)
+    where the quads differ.
+
+    Per-pixel level selection and level-row gathers cost about as much as the
+    bilinear filter itself (LINEAR_MIPMAP_NEAREST against LINEAR).
+    """
+    e1, e2, g, lin = select_levels_on(lam[0], params, min_filter, mag_filter, side)
+    same = True
+    wq = stack_empty(16, np.int32)
+    for q in range(16):
+        d1, d2, f, linear = select_levels_on(lam[q], params, min_filter, mag_filter, side)
+        same &= (d1 == e1) & (d2 == e2) & (linear == lin)
+        wq[q] = mip_weight(f)
+    if not same:
+        return False
+    r1 = np.uint32(e1)
+    r2 = np.uint32(e2)
+    o1, w1, h1 = levels[r1, 0], levels[r1, 1], levels[r1, 2]
+    o2, w2, h2 = levels[r2, 0], levels[r2, 1], levels[r2, 2]
+    for k in range(64):
+        p = level_packed(texels, o1, w1, h1, ts[k], tt[k], lin, wrap_s, wrap_t)
+        if min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR:
+            p = lerp_packed(p, level_packed(texels, o2, w2, h2, ts[k], tt[k], lin, wrap_s, wrap_t), wq[quad_of(k)])
+        tr[k] = unorm8(p, 0)
+        tg[k] = unorm8(p, 8)
+        tb[k] = unorm8(p, 16)
+        ta[k] = unorm8(p, 24)
+    return True
+
+
+@njit(**_PIECE)
 def sample_block(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter, wrap_s, wrap_t,
                  side):
     """Sample 64 pixels at (ts, tt) with their quads' lambdas into (tr, tg, tb, ta).
 
     A branch-free loop over every pixel; the outputs must be stack buffers
-    (``kernels.stack``) for it to vectorise.
+    (``kernels.stack``) for it to vectorise.  RGBA8 under REPEAT and
+    CLAMP_TO_EDGE filters in llvmpipe's fixed point (``sample_packed_on``),
+    everything else with the float sampler (``sample_on``); the choice folds
+    away at compile time.
     """
+    if packed_fixed(texels, wrap_s, wrap_t) and min_filter >= NEAREST_MIPMAP_NEAREST:
+        if sample_block_one_level(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, min_filter, mag_filter,
+                                  wrap_s, wrap_t, side):
+            return
+    if packed_fixed(texels, wrap_s, wrap_t):
+        for k in range(64):
+            p = sample_packed_on(texels, levels, params, ts[k], tt[k], lam[quad_of(k)], min_filter, mag_filter,
+                                 wrap_s, wrap_t, side)
+            tr[k] = unorm8(p, 0)
+            tg[k] = unorm8(p, 8)
+            tb[k] = unorm8(p, 16)
+            ta[k] = unorm8(p, 24)
+        return
     for k in range(64):
         r, g, b, a = sample_on(texels, levels, params, ts[k], tt[k], lam[quad_of(k)], min_filter, mag_filter,
                                wrap_s, wrap_t, side)
