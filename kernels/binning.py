@@ -1,10 +1,14 @@
-"""Binning: each valid triangle into the list of every tile its box touches.
+"""Binning: each set-up triangle into the list of every tile its box touches.
 
-Takes the per-triangle ``valid`` flags and pixel boxes from setup; gives
-``tile_start`` (tiles + 1) int64 and ``tile_tris`` int32 such that tile ``k``
-holds ``tile_tris[tile_start[k]:tile_start[k + 1]]``, in submission order.
-Parallel in two passes over contiguous chunks of triangles: count per
-(chunk, tile), then write at offsets from a scan, so order is kept without
+Setup (``kernels.setup``) writes its rows chunk by chunk: chunk ``c`` of
+``C`` covers the triangles ``T c // C`` to ``T (c + 1) // C - 1`` and keeps
+its surviving rows densely from the first of them, ``chunk_rows[c]`` rows,
+counting as it goes how many rows touch each tile (``tile_counts[c]``, with
+``count_tiles``).  So binning is one write pass: a scan of the counts gives
+each (chunk, tile) its offset, and each chunk writes its rows' numbers at its
+own offsets.  It gives ``tile_start`` (tiles + 1) int64 and ``tile_tris``
+int32 such that tile ``k`` holds ``tile_tris[tile_start[k]:tile_start[k + 1]]``,
+setup row numbers in submission order (chunk by chunk, row by row), without
 atomics.
 """
 
@@ -19,60 +23,55 @@ assert 1 << TILE_SHIFT == TILE
 
 
 @njit(forceinline=True, error_model="numpy")
-def _tiles_of(bbox, t):
-    """The range of tiles (tx0, ty0, tx1, ty1), inclusive, that triangle t's pixel box touches."""
-    return (bbox[t, 0] >> TILE_SHIFT, bbox[t, 1] >> TILE_SHIFT, bbox[t, 2] >> TILE_SHIFT,
-            bbox[t, 3] >> TILE_SHIFT)
+def chunk_start(triangles, chunks, c):
+    """The first triangle (and setup row) of chunk c of ``chunks`` over ``triangles``."""
+    return triangles * c // chunks
+
+
+@njit(forceinline=True, error_model="numpy")
+def count_tiles(bx0, by0, bx1, by1, tiles_x, counts):
+    """One more row in each tile that the pixel box (inclusive) touches."""
+    for ty in range(by0 >> TILE_SHIFT, (by1 >> TILE_SHIFT) + 1):
+        for tx in range(bx0 >> TILE_SHIFT, (bx1 >> TILE_SHIFT) + 1):
+            counts[ty * tiles_x + tx] += 1
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def _count(order, bbox, tiles_x, chunks, counts):
-    n = order.shape[0]
+def _write(bbox, chunk_rows, tiles_x, offsets, tile_tris):
+    t = bbox.shape[0]
+    chunks = chunk_rows.shape[0]
     for c in prange(chunks):
-        lo = n * c // chunks
-        hi = n * (c + 1) // chunks
-        row = counts[c]
-        for m in range(lo, hi):
-            tx0, ty0, tx1, ty1 = _tiles_of(bbox, order[m])
-            for ty in range(ty0, ty1 + 1):
-                for tx in range(tx0, tx1 + 1):
-                    row[ty * tiles_x + tx] += 1
-
-
-@njit(cache=True, parallel=True, error_model="numpy")
-def _write(order, bbox, tiles_x, chunks, offsets, tile_tris):
-    n = order.shape[0]
-    for c in prange(chunks):
-        lo = n * c // chunks
-        hi = n * (c + 1) // chunks
+        lo = chunk_start(t, chunks, c)
         at = offsets[c]
-        for m in range(lo, hi):
-            t = order[m]
-            tx0, ty0, tx1, ty1 = _tiles_of(bbox, t)
-            for ty in range(ty0, ty1 + 1):
-                for tx in range(tx0, tx1 + 1):
+        for r in range(lo, lo + chunk_rows[c]):
+            for ty in range(bbox[r, 1] >> TILE_SHIFT, (bbox[r, 3] >> TILE_SHIFT) + 1):
+                for tx in range(bbox[r, 0] >> TILE_SHIFT, (bbox[r, 2] >> TILE_SHIFT) + 1):
                     k = ty * tiles_x + tx
-                    tile_tris[at[k]] = t
+                    tile_tris[at[k]] = r
                     at[k] += 1
 
 
-def bin_triangles(valid, bbox, tiles_x, tiles_y, chunks=8):
-    """Return (tile_start, tile_tris) for the valid triangles.
+def bin_triangles(chunk_rows, tile_counts, bbox, tiles_x, tile_tris=None):
+    """Return (tile_start, tile_tris) for setup's rows.
 
-    The valid ones are listed first (in order): a dense mesh has many
-    triangles that cover no pixel centre, and testing each one in both passes
-    cost more in mispredicted branches than the list costs to make.
+    ``chunk_rows`` (C,) int64 and ``tile_counts`` (C, tiles) int64 are what
+    setup counted; ``bbox`` (T, 4) int32 its pixel boxes.  ``tile_tris``, if
+    given (the caller's reused memory), is the 1-D int32 array to write the
+    lists into, as long as the counts' sum; else a fresh one is made.
     """
-    ntiles = tiles_x * tiles_y
-    order = np.flatnonzero(valid).astype(np.int32)
-    chunks = max(1, min(chunks, order.shape[0]))
-    counts = np.zeros((chunks, ntiles), dtype=np.int64)
-    _count(order, bbox, tiles_x, chunks, counts)
-    per_tile = counts.sum(axis=0)
-    tile_start = np.zeros(ntiles + 1, dtype=np.int64)
-    np.cumsum(per_tile, out=tile_start[1:])
+    if tile_counts.ndim != 2 or tile_counts.shape[0] != chunk_rows.shape[0]:
+        raise ValueError(f"tile_counts must have shape ({chunk_rows.shape[0]}, tiles), got {tile_counts.shape}")
     # Chunk c of tile k starts after the tile's start and the earlier chunks' counts.
-    offsets = tile_start[:-1][None, :] + np.cumsum(counts, axis=0) - counts
-    tile_tris = np.empty(int(tile_start[-1]), dtype=np.int32)
-    _write(order, bbox, tiles_x, chunks, np.ascontiguousarray(offsets), tile_tris)
+    offsets = np.cumsum(tile_counts, axis=0)
+    tile_start = np.zeros(tile_counts.shape[1] + 1, dtype=np.int64)
+    np.cumsum(offsets[-1], out=tile_start[1:])
+    offsets -= tile_counts
+    offsets += tile_start[:-1]
+    total = int(tile_start[-1])
+    if tile_tris is None:
+        tile_tris = np.empty(total, dtype=np.int32)
+    if tile_tris.dtype != np.int32 or tile_tris.shape != (total,):
+        raise ValueError(f"tile_tris must be a 1-D int32 array of {total} entries, got {tile_tris.dtype} "
+                         f"{tile_tris.shape}")
+    _write(bbox, chunk_rows, tiles_x, offsets, tile_tris)
     return tile_start, tile_tris

@@ -1,9 +1,10 @@
 """Triangle setup: fixed point, facing and culling, edge functions, planes.
 
 Takes window positions (V, 4) float64 ``(x, y, z, 1/w)``, triangles (T, 3)
-int64, per-triangle provoking vertices and a skip flag; gives one row per
-triangle of the arrays in ``Setup`` (see ``raster.pipeline``), everything the
-raster kernel evaluates, so it never rediscovers geometry.
+(any integer type), per-triangle provoking vertices and a skip flag; gives a
+row per triangle that may cover a pixel, of the arrays in ``Setup`` (see
+``raster.pipeline``), everything the raster kernel evaluates, so it never
+rediscovers geometry, and per chunk of triangles the counts binning needs.
 
 Conventions fixed here:
 
@@ -27,6 +28,8 @@ Conventions fixed here:
 
 import numpy as np
 from numba import njit, prange
+
+from .binning import chunk_start, count_tiles
 
 SUBPIXEL_BITS = 8
 ONE = 1 << SUBPIXEL_BITS
@@ -77,10 +80,30 @@ def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
     out[t, 3 * k + 2] = v0 - a * (x0 - 0.5) - b * (y0 - 0.5)
 
 
+@njit(forceinline=True, error_model="numpy")
+def _flat_color(attrs, p, off, width, secondary):
+    """The packed colour of vertex p's side starting at column ``off`` (plus its specular rgb if ``secondary``)."""
+    packed = np.uint32(0)
+    for c in range(min(width, 4)):
+        v = attrs[p, off + c]
+        if secondary and c < 3:
+            v += attrs[p, off + 4 + c]
+        packed |= np.uint32(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5)) << np.uint32(8 * c)
+    return packed
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
-def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, reach, cull, front_ccw,
-          valid, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
-    """One row per triangle; ``valid[t] = 0`` for skipped, culled and empty ones.
+def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, reach, cull, front_ccw, flat,
+          tiles_x, chunk_rows, tile_counts, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
+    """Rows for the triangles that may cover a pixel: chunk by chunk, dense, with their tiles counted.
+
+    Skipped, culled and empty triangles get no row.  The T triangles are
+    cut into C = ``chunk_rows.shape[0]`` contiguous chunks
+    (``kernels.binning.chunk_start``); chunk c writes its rows from its first
+    triangle's number on, in submission order, sets ``chunk_rows[c]`` to how
+    many, and ``tile_counts[c, k]`` to how many of them touch tile k
+    (``tiles_x`` tiles a row), which is all binning needs to place them.
+    Rows past a chunk's count are left as they were.
 
     ``rect`` = (x0, y0, x1, y1) pixel bounds (inclusive-exclusive) of what may
     be drawn: framebuffer, viewport and scissor intersected.  ``reach`` (fixed
@@ -91,84 +114,90 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
     attributes from ``attrs`` (V, Ka) itself and nothing per triangle is
     copied that a vertex already holds.  ``inv_area`` is 1 / (twice the
     area) in fixed-point units: an edge value times it is the barycentric
-    of the opposite vertex.  ``flat_color`` is the packed colour of the
-    provoking vertex: rgba in the first four columns of its side (the back
+    of the opposite vertex.  ``flat_color``, written only when ``flat`` (the
+    raster kernel reads it only for flat colours), is the packed colour of
+    the provoking vertex: rgba in the first four columns of its side (the back
     side, columns K..2K, for back faces when ``two_side``, K = Ka / 2) plus,
     when ``secondary``, the specular rgb in the next three.
     """
-    for t in prange(triangles.shape[0]):
-        valid[t] = 0
-        if skip[t]:
-            continue
-        i0 = triangles[t, 0]
-        i1 = triangles[t, 1]
-        i2 = triangles[t, 2]
-        fx0 = pos_window[i0, 0]
-        fy0 = pos_window[i0, 1]
-        fx1 = pos_window[i1, 0]
-        fy1 = pos_window[i1, 1]
-        fx2 = pos_window[i2, 0]
-        fy2 = pos_window[i2, 1]
-        if not (np.isfinite(fx0) and np.isfinite(fy0) and np.isfinite(fx1)
-                and np.isfinite(fy1) and np.isfinite(fx2) and np.isfinite(fy2)):
-            continue
-        x0 = _snap(fx0)
-        y0 = _snap(fy0)
-        x1 = _snap(fx1)
-        y1 = _snap(fy1)
-        x2 = _snap(fx2)
-        y2 = _snap(fy2)
-        # Pixels whose centres (or samples, within reach of them) may be inside:
-        # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
-        bx0 = max((min(x0, x1, x2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[0])
-        by0 = max((min(y0, y1, y2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[1])
-        bx1 = min((max(x0, x1, x2) - HALF + reach) >> SUBPIXEL_BITS, rect[2] - 1)
-        by1 = min((max(y0, y1, y2) - HALF + reach) >> SUBPIXEL_BITS, rect[3] - 1)
-        if bx0 > bx1 or by0 > by1:
-            continue  # no pixel centre in reach: most triangles of a dense mesh end here
-        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-        if area == 0:
-            continue
-        is_front = (area > 0) == front_ccw
-        if cull == CULL_BOTH or (cull == CULL_BACK and not is_front) or (cull == CULL_FRONT and is_front):
-            continue
-        if area < 0:  # make it counter-clockwise; attributes follow the vertices
-            i1, i2 = i2, i1
-            x1, x2 = x2, x1
-            y1, y2 = y2, y1
-            fx1, fx2 = fx2, fx1
-            fy1, fy2 = fy2, fy1
-            area = -area
-        valid[t] = 1
-        front[t] = is_front
-        bbox[t, 0] = bx0
-        bbox[t, 1] = by0
-        bbox[t, 2] = bx1
-        bbox[t, 3] = by1
-        verts[t, 0] = i0
-        verts[t, 1] = i1
-        verts[t, 2] = i2
-        _edge(x1, y1, x2, y2, edge_ab, edge_c, t, 0)  # opposite vertex 0: lambda_0
-        _edge(x2, y2, x0, y0, edge_ab, edge_c, t, 1)  # opposite vertex 1: lambda_1
-        _edge(x0, y0, x1, y1, edge_ab, edge_c, t, 2)  # opposite vertex 2: lambda_2
-        inv_area[t] = 1.0 / area
-        # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
-        # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
-        # float64, so that extreme depth ranges keep what float32 storage allows.
-        # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
-        fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
-        if abs(fa) * (ONE * ONE) < 0.5 * area:
-            fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
-            fa = area / (ONE * ONE)
-        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], fx0, fy0, fx1, fy1, fx2, fy2,
-               1.0 / fa, zplane, t, 0)
-        width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
-        off = width if (two_side and not is_front) else 0
-        p = provoking[t]
-        packed = np.uint32(0)
-        for c in range(min(width, 4)):
-            v = attrs[p, off + c]
-            if secondary and c < 3:
-                v += attrs[p, off + 4 + c]
-            packed |= np.uint32(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5)) << np.uint32(8 * c)
-        flat_color[t] = packed
+    n = triangles.shape[0]
+    chunks = chunk_rows.shape[0]
+    for c in prange(chunks):
+        lo = chunk_start(n, chunks, c)
+        hi = chunk_start(n, chunks, c + 1)
+        counts = tile_counts[c]
+        counts[:] = 0
+        r = lo
+        for t in range(lo, hi):
+            if skip[t]:
+                continue
+            i0 = triangles[t, 0]
+            i1 = triangles[t, 1]
+            i2 = triangles[t, 2]
+            fx0 = pos_window[i0, 0]
+            fy0 = pos_window[i0, 1]
+            fx1 = pos_window[i1, 0]
+            fy1 = pos_window[i1, 1]
+            fx2 = pos_window[i2, 0]
+            fy2 = pos_window[i2, 1]
+            if not (np.isfinite(fx0) and np.isfinite(fy0) and np.isfinite(fx1)
+                    and np.isfinite(fy1) and np.isfinite(fx2) and np.isfinite(fy2)):
+                continue
+            x0 = _snap(fx0)
+            y0 = _snap(fy0)
+            x1 = _snap(fx1)
+            y1 = _snap(fy1)
+            x2 = _snap(fx2)
+            y2 = _snap(fy2)
+            # Pixels whose centres (or samples, within reach of them) may be inside:
+            # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
+            bx0 = max((min(x0, x1, x2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[0])
+            by0 = max((min(y0, y1, y2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[1])
+            bx1 = min((max(x0, x1, x2) - HALF + reach) >> SUBPIXEL_BITS, rect[2] - 1)
+            by1 = min((max(y0, y1, y2) - HALF + reach) >> SUBPIXEL_BITS, rect[3] - 1)
+            if bx0 > bx1 or by0 > by1:
+                continue  # no pixel centre in reach: most triangles of a dense mesh end here
+            area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+            if area == 0:
+                continue
+            is_front = (area > 0) == front_ccw
+            if cull == CULL_BOTH or (cull == CULL_BACK and not is_front) or (cull == CULL_FRONT and is_front):
+                continue
+            if area < 0:  # make it counter-clockwise; attributes follow the vertices
+                i1, i2 = i2, i1
+                x1, x2 = x2, x1
+                y1, y2 = y2, y1
+                fx1, fx2 = fx2, fx1
+                fy1, fy2 = fy2, fy1
+                area = -area
+            front[r] = is_front
+            bbox[r, 0] = bx0
+            bbox[r, 1] = by0
+            bbox[r, 2] = bx1
+            bbox[r, 3] = by1
+            count_tiles(bx0, by0, bx1, by1, tiles_x, counts)
+            verts[r, 0] = i0
+            verts[r, 1] = i1
+            verts[r, 2] = i2
+            _edge(x1, y1, x2, y2, edge_ab, edge_c, r, 0)  # opposite vertex 0: lambda_0
+            _edge(x2, y2, x0, y0, edge_ab, edge_c, r, 1)  # opposite vertex 1: lambda_1
+            _edge(x0, y0, x1, y1, edge_ab, edge_c, r, 2)  # opposite vertex 2: lambda_2
+            inv_area[r] = 1.0 / area
+            # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
+            # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
+            # float64, so that extreme depth ranges keep what float32 storage allows.
+            # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
+            fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
+            if abs(fa) * (ONE * ONE) < 0.5 * area:
+                fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
+                fa = area / (ONE * ONE)
+            _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], fx0, fy0, fx1, fy1, fx2, fy2,
+                   1.0 / fa, zplane, r, 0)
+            if flat:
+                width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
+                off = width if (two_side and not is_front) else 0
+                flat_color[r] = _flat_color(attrs, provoking[t], off, width, secondary)
+            r += 1
+
+
+        chunk_rows[c] = r - lo

@@ -48,13 +48,18 @@ _CULL = {None: setup_kernel.CULL_NONE, "back": setup_kernel.CULL_BACK,
 
 
 class Setup(NamedTuple):
-    """Setup's output: one row per triangle, contiguous arrays (about 110 bytes a triangle).
+    """Setup's output: a row per triangle that may cover a pixel, contiguous arrays (about 110 bytes a row).
 
     Attributes stay with the vertices; the raster kernel reads them through
-    ``verts``, so a row holds only what the triangle itself adds.
+    ``verts``, so a row holds only what the triangle itself adds.  Rows are
+    dense per chunk of triangles (``kernels.setup.setup``): chunk c's rows
+    start at its first triangle's number, ``chunk_rows[c]`` of them, and
+    binning lists row numbers.  ``flat_color`` is written only for keys
+    that read it (neither Gouraud colours nor Phong: ``flat_color_needed``).
     """
 
-    valid: np.ndarray  # (T,) uint8: drawn at all
+    chunk_rows: np.ndarray  # (C,) int64 rows written per chunk
+    tile_counts: np.ndarray  # (C, tiles) int64 rows of chunk c touching tile k
     front: np.ndarray  # (T,) uint8: front-facing
     bbox: np.ndarray  # (T, 4) int32 pixel box x0, y0, x1, y1 (inclusive), clipped to the draw rect
     edge_ab: np.ndarray  # (T, 6) int32 A, B of the three edge functions, fixed-point units
@@ -353,11 +358,24 @@ def sample_reach(key: int) -> int:
     return multisample.REACH[(key & K.SAMPLES_MASK) >> K.SAMPLES_SHIFT]
 
 
-def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state, reach=0) -> Setup:
+# Setup works in chunks of at least this many triangles, at most SETUP_CHUNKS of them (kernels.setup).
+SETUP_CHUNK_TRIANGLES = 4096
+SETUP_CHUNKS = 32
+
+
+def flat_color_needed(key: int) -> bool:
+    """Whether the raster kernel reads setup's flat colour for this key (neither Gouraud nor Phong colours)."""
+    return not (key & (K.INTERP_COLOR | K.PHONG))
+
+
+def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state, tiles_x, tiles, reach=0,
+                    flat=True) -> Setup:
     t = len(tris)
     ws = workspace
+    chunks = max(1, min(SETUP_CHUNKS, t // SETUP_CHUNK_TRIANGLES))
     out = Setup(
-        valid=ws.get("valid", (t,), np.uint8),
+        chunk_rows=ws.get("chunk_rows", (chunks,), np.int64),
+        tile_counts=ws.get("tile_counts", (chunks, tiles), np.int64),
         front=ws.get("front", (t,), np.uint8),
         bbox=ws.get("bbox", (t, 4), np.int32),
         edge_ab=ws.get("edge_ab", (t, 6), np.int32),
@@ -368,8 +386,14 @@ def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, s
         flat_color=ws.get("flat_color", (t,), np.uint32),
     )
     setup_kernel.setup(tris, provoking, skip, pos_window, shading.attrs, shading.two_side, shading.secondary,
-                       rect, reach, _CULL[state.cull_face], state.front_face == "ccw", *out)
+                       rect, reach, _CULL[state.cull_face], state.front_face == "ccw", flat, tiles_x, *out)
     return out
+
+
+def bin_rows(s: Setup, tiles_x: int):
+    """(tile_start, tile_tris) for setup's rows, the lists in reused memory (kernels.binning)."""
+    tile_tris = workspace.get("tile_tris", (int(s.tile_counts.sum()),), np.int32)
+    return binning.bin_triangles(s.chunk_rows, s.tile_counts, s.bbox, tiles_x, tile_tris)
 
 
 def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None, texcoords=None, *,
@@ -413,13 +437,14 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     tex_alpha = bool(getattr(state.texture.texture, "has_alpha", True)) if packed is not None else True
     two_side = state.lighting is not None and state.lighting.two_side
     run = raster_kernel.rasterize if specialised else raster_kernel.rasterize_generic
+    flat = flat_color_needed(key) or not specialised
     # Large batches go through setup, binning and raster a chunk at a time, in submission
     # order: setup's rows (about 110 bytes a triangle) and the bins stay bounded.
     for lo in range(0, len(tris), CHUNK_TRIANGLES):
         hi = min(lo + CHUNK_TRIANGLES, len(tris))
         s = setup_triangles(tris[lo:hi], provoking[lo:hi], skip[lo:hi], pos_window, shading, rect, state,
-                            sample_reach(samples_key))
-        tile_start, tile_tris = binning.bin_triangles(s.valid, s.bbox, fb.tiles_x, fb.tiles_y)
+                            fb.tiles_x, fb.tiles_x * fb.tiles_y, sample_reach(samples_key), flat)
+        tile_start, tile_tris = bin_rows(s, fb.tiles_x)
         tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
         if len(tiles) == 0:
             continue
