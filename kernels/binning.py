@@ -36,19 +36,24 @@ def count_tiles(bx0, by0, bx1, by1, tiles_x, counts):
             counts[ty * tiles_x + tx] += 1
 
 
+@njit(error_model="numpy")
+def _write_chunk(bbox, first, tiles_x, at, tile_tris):
+    """Rows ``first + r`` (boxes ``bbox[r]``, a slice: indices from 0, no wraparound) into the lists at ``at``."""
+    for r in range(bbox.shape[0]):
+        for ty in range(bbox[r, 1] >> TILE_SHIFT, (bbox[r, 3] >> TILE_SHIFT) + 1):
+            for tx in range(bbox[r, 0] >> TILE_SHIFT, (bbox[r, 2] >> TILE_SHIFT) + 1):
+                k = ty * tiles_x + tx
+                tile_tris[at[k]] = first + r
+                at[k] += 1
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def _write(bbox, chunk_rows, tiles_x, offsets, tile_tris):
     t = bbox.shape[0]
     chunks = chunk_rows.shape[0]
     for c in prange(chunks):
         lo = chunk_start(t, chunks, c)
-        at = offsets[c]
-        for r in range(lo, lo + chunk_rows[c]):
-            for ty in range(bbox[r, 1] >> TILE_SHIFT, (bbox[r, 3] >> TILE_SHIFT) + 1):
-                for tx in range(bbox[r, 0] >> TILE_SHIFT, (bbox[r, 2] >> TILE_SHIFT) + 1):
-                    k = ty * tiles_x + tx
-                    tile_tris[at[k]] = r
-                    at[k] += 1
+        _write_chunk(bbox[lo:lo + chunk_rows[c]], lo, tiles_x, offsets[c], tile_tris)
 
 
 def bin_triangles(chunk_rows, tile_counts, bbox, tiles_x, tile_tris=None):

@@ -1,6 +1,7 @@
 """Triangle setup: fixed point, facing and culling, edge functions, planes.
 
-Takes window positions (V, 4) float64 ``(x, y, z, 1/w)``, triangles (T, 3)
+Takes window positions (V, 4) float64 ``(x, y, z, 1/w)`` and their x, y
+snapped once per vertex (``snap``), triangles (T, 3)
 (any integer type), per-triangle provoking vertices and a skip flag; gives a
 row per triangle that may cover a pixel, of the arrays in ``Setup`` (see
 ``raster.pipeline``), everything the raster kernel evaluates, so it never
@@ -38,9 +39,33 @@ HALF = ONE >> 1
 CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
 
 
+# A snapped coordinate this large is no position (window coordinates stay within +-2**16 pixels,
+# +-2**24 in fixed point): what a NaN, infinite or far-off window coordinate snaps to.
+FIXED_LIMIT = 1 << 30
+
+
 @njit(forceinline=True, error_model="numpy")
-def _snap(v):
-    return np.int64(np.floor(v * ONE + 0.5))
+def snap_to_fixed(v):
+    """Window coordinate to fixed point, rounding to nearest; FIXED_LIMIT for one that is no position."""
+    s = v * ONE + 0.5
+    if not abs(s) < FIXED_LIMIT:
+        return np.int32(FIXED_LIMIT)
+    return np.int32(np.floor(s))
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def snap(pos_window, xy_fixed):
+    """``xy_fixed`` (V, 2) int32: the window x, y of every vertex in fixed point, once per vertex.
+
+    A vertex is shared by about six triangles of a mesh; snapping it once
+    rather than in each of them, and reading 8 bytes a vertex in setup
+    instead of 16, is a good part of setup's time.  The vertex stage snaps
+    as it makes window positions (``kernels.vertex.transform``); this is for
+    positions moved afterwards (supersampling's offsets).
+    """
+    for i in prange(pos_window.shape[0]):
+        xy_fixed[i, 0] = snap_to_fixed(pos_window[i, 0])
+        xy_fixed[i, 1] = snap_to_fixed(pos_window[i, 1])
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -92,9 +117,91 @@ def _flat_color(attrs, p, off, width, secondary):
     return packed
 
 
+@njit(error_model="numpy")
+def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_side, secondary, rect, reach, cull,
+                 front_ccw, flat, tiles_x, counts, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
+    """One chunk's triangles into dense rows from row 0 of the (sliced) outputs; returns how many.
+
+    A function of its own, called once per chunk on slices, so that every
+    index is counted from 0: LLVM then knows no index is negative and drops
+    the wraparound of each array access (the loop over ``range(lo, hi)`` of
+    the whole arrays took 1.7 times as long).
+    """
+    counts[:] = 0
+    r = 0
+    for t in range(triangles.shape[0]):
+        if skip[t]:
+            continue
+        i0 = triangles[t, 0]
+        i1 = triangles[t, 1]
+        i2 = triangles[t, 2]
+        x0 = np.int64(xy_fixed[i0, 0])
+        y0 = np.int64(xy_fixed[i0, 1])
+        x1 = np.int64(xy_fixed[i1, 0])
+        y1 = np.int64(xy_fixed[i1, 1])
+        x2 = np.int64(xy_fixed[i2, 0])
+        y2 = np.int64(xy_fixed[i2, 1])
+        if max(x0, y0, x1, y1, x2, y2) >= FIXED_LIMIT:
+            continue  # a window position that is none (not finite)
+        # Pixels whose centres (or samples, within reach of them) may be inside:
+        # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
+        bx0 = max((min(x0, x1, x2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[0])
+        by0 = max((min(y0, y1, y2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[1])
+        bx1 = min((max(x0, x1, x2) - HALF + reach) >> SUBPIXEL_BITS, rect[2] - 1)
+        by1 = min((max(y0, y1, y2) - HALF + reach) >> SUBPIXEL_BITS, rect[3] - 1)
+        if bx0 > bx1 or by0 > by1:
+            continue  # no pixel centre in reach: most triangles of a dense mesh end here
+        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        if area == 0:
+            continue
+        is_front = (area > 0) == front_ccw
+        if cull == CULL_BOTH or (cull == CULL_BACK and not is_front) or (cull == CULL_FRONT and is_front):
+            continue
+        if area < 0:  # make it counter-clockwise; attributes follow the vertices
+            i1, i2 = i2, i1
+            x1, x2 = x2, x1
+            y1, y2 = y2, y1
+            area = -area
+        front[r] = is_front
+        bbox[r, 0] = bx0
+        bbox[r, 1] = by0
+        bbox[r, 2] = bx1
+        bbox[r, 3] = by1
+        count_tiles(bx0, by0, bx1, by1, tiles_x, counts)
+        verts[r, 0] = i0
+        verts[r, 1] = i1
+        verts[r, 2] = i2
+        _edge(x1, y1, x2, y2, edge_ab, edge_c, r, 0)  # opposite vertex 0: lambda_0
+        _edge(x2, y2, x0, y0, edge_ab, edge_c, r, 1)  # opposite vertex 1: lambda_1
+        _edge(x0, y0, x1, y1, edge_ab, edge_c, r, 2)  # opposite vertex 2: lambda_2
+        inv_area[r] = 1.0 / area
+        # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
+        # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
+        # float64, so that extreme depth ranges keep what float32 storage allows.
+        # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
+        fx0 = pos_window[i0, 0]
+        fy0 = pos_window[i0, 1]
+        fx1 = pos_window[i1, 0]
+        fy1 = pos_window[i1, 1]
+        fx2 = pos_window[i2, 0]
+        fy2 = pos_window[i2, 1]
+        fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
+        if abs(fa) * (ONE * ONE) < 0.5 * area:
+            fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
+            fa = area / (ONE * ONE)
+        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], fx0, fy0, fx1, fy1, fx2, fy2,
+               1.0 / fa, zplane, r, 0)
+        if flat:
+            width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
+            off = width if (two_side and not is_front) else 0
+            flat_color[r] = _flat_color(attrs, provoking[t], off, width, secondary)
+        r += 1
+    return r
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
-def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, rect, reach, cull, front_ccw, flat,
-          tiles_x, chunk_rows, tile_counts, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
+def setup(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_side, secondary, rect, reach, cull, front_ccw,
+          flat, tiles_x, chunk_rows, tile_counts, front, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color):
     """Rows for the triangles that may cover a pixel: chunk by chunk, dense, with their tiles counted.
 
     Skipped, culled and empty triangles get no row.  The T triangles are
@@ -125,79 +232,7 @@ def setup(triangles, provoking, skip, pos_window, attrs, two_side, secondary, re
     for c in prange(chunks):
         lo = chunk_start(n, chunks, c)
         hi = chunk_start(n, chunks, c + 1)
-        counts = tile_counts[c]
-        counts[:] = 0
-        r = lo
-        for t in range(lo, hi):
-            if skip[t]:
-                continue
-            i0 = triangles[t, 0]
-            i1 = triangles[t, 1]
-            i2 = triangles[t, 2]
-            fx0 = pos_window[i0, 0]
-            fy0 = pos_window[i0, 1]
-            fx1 = pos_window[i1, 0]
-            fy1 = pos_window[i1, 1]
-            fx2 = pos_window[i2, 0]
-            fy2 = pos_window[i2, 1]
-            if not (np.isfinite(fx0) and np.isfinite(fy0) and np.isfinite(fx1)
-                    and np.isfinite(fy1) and np.isfinite(fx2) and np.isfinite(fy2)):
-                continue
-            x0 = _snap(fx0)
-            y0 = _snap(fy0)
-            x1 = _snap(fx1)
-            y1 = _snap(fy1)
-            x2 = _snap(fx2)
-            y2 = _snap(fy2)
-            # Pixels whose centres (or samples, within reach of them) may be inside:
-            # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
-            bx0 = max((min(x0, x1, x2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[0])
-            by0 = max((min(y0, y1, y2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[1])
-            bx1 = min((max(x0, x1, x2) - HALF + reach) >> SUBPIXEL_BITS, rect[2] - 1)
-            by1 = min((max(y0, y1, y2) - HALF + reach) >> SUBPIXEL_BITS, rect[3] - 1)
-            if bx0 > bx1 or by0 > by1:
-                continue  # no pixel centre in reach: most triangles of a dense mesh end here
-            area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-            if area == 0:
-                continue
-            is_front = (area > 0) == front_ccw
-            if cull == CULL_BOTH or (cull == CULL_BACK and not is_front) or (cull == CULL_FRONT and is_front):
-                continue
-            if area < 0:  # make it counter-clockwise; attributes follow the vertices
-                i1, i2 = i2, i1
-                x1, x2 = x2, x1
-                y1, y2 = y2, y1
-                fx1, fx2 = fx2, fx1
-                fy1, fy2 = fy2, fy1
-                area = -area
-            front[r] = is_front
-            bbox[r, 0] = bx0
-            bbox[r, 1] = by0
-            bbox[r, 2] = bx1
-            bbox[r, 3] = by1
-            count_tiles(bx0, by0, bx1, by1, tiles_x, counts)
-            verts[r, 0] = i0
-            verts[r, 1] = i1
-            verts[r, 2] = i2
-            _edge(x1, y1, x2, y2, edge_ab, edge_c, r, 0)  # opposite vertex 0: lambda_0
-            _edge(x2, y2, x0, y0, edge_ab, edge_c, r, 1)  # opposite vertex 1: lambda_1
-            _edge(x0, y0, x1, y1, edge_ab, edge_c, r, 2)  # opposite vertex 2: lambda_2
-            inv_area[r] = 1.0 / area
-            # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
-            # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
-            # float64, so that extreme depth ranges keep what float32 storage allows.
-            # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
-            fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
-            if abs(fa) * (ONE * ONE) < 0.5 * area:
-                fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
-                fa = area / (ONE * ONE)
-            _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], fx0, fy0, fx1, fy1, fx2, fy2,
-                   1.0 / fa, zplane, r, 0)
-            if flat:
-                width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
-                off = width if (two_side and not is_front) else 0
-                flat_color[r] = _flat_color(attrs, provoking[t], off, width, secondary)
-            r += 1
-
-
-        chunk_rows[c] = r - lo
+        chunk_rows[c] = _setup_chunk(triangles[lo:hi], provoking[lo:hi], skip[lo:hi], xy_fixed, pos_window, attrs,
+                                     two_side, secondary, rect, reach, cull, front_ccw, flat, tiles_x, tile_counts[c],
+                                     front[lo:hi], bbox[lo:hi], edge_ab[lo:hi], edge_c[lo:hi], zplane[lo:hi],
+                                     inv_area[lo:hi], verts[lo:hi], flat_color[lo:hi])

@@ -2,14 +2,19 @@
 
 Takes (N, 4) float64 object-space positions and the (4, 4) float64 matrices
 ``eye_from_object`` and ``clip_from_eye``; gives per vertex the (N, 4) float64
-clip position, (N, 4) float64 window position ``(x, y, z, 1/w)`` and a
-uint16 outcode.  One parallel pass over the vertices.
+window position ``(x, y, z, 1/w)``, its x, y snapped to setup's fixed point
+(``kernels.setup``) and a uint16 outcode, in one parallel pass over the
+vertices.  Clip positions are only needed to clip the triangles that cross
+the guard band or the near or far plane, so they are not stored then:
+``clip_positions`` makes them, with the same arithmetic, when there are.
 
 Outcode bits (the same values as ``raster.clip``): the six planes of the view
 volume (for trivial rejection), the four planes of the guard band (x and y
 beyond ``guard * w``), and ``w < W_EPSILON``; only triangles touching the
 latter seven are clipped, the viewport edges are left to the rasterizer's
-bounding boxes.
+bounding boxes.  One more bit, ``NONFINITE`` (this module's own), marks a
+clip position with a NaN or infinite coordinate: its triangles are dropped,
+as Mesa drops them.
 """
 
 import numpy as np
@@ -17,10 +22,12 @@ from numba import njit, prange
 
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
                        POINTS, shade_points)
+from .setup import snap_to_fixed
 from .stack import stack_empty
 
 LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
 GUARD_LEFT, GUARD_RIGHT, GUARD_BOTTOM, GUARD_TOP, W_MIN = 64, 128, 256, 512, 1024
+NONFINITE = 2048
 REJECT_MASK = LEFT | RIGHT | BOTTOM | TOP | NEAR | FAR
 CLIP_MASK = NEAR | FAR | GUARD_LEFT | GUARD_RIGHT | GUARD_BOTTOM | GUARD_TOP | W_MIN
 W_EPSILON = 2.0 ** -64  # see raster.clip: only w == 0 needs guarding; the near plane keeps w > 0
@@ -56,6 +63,8 @@ def outcode(x, y, z, w, gx, gy):
         c |= GUARD_TOP
     if not w >= W_EPSILON:  # also catches NaN
         c |= W_MIN
+    if not (abs(x) < np.inf and abs(y) < np.inf and abs(z) < np.inf and abs(w) < np.inf):
+        c |= NONFINITE
     return c
 
 
@@ -75,53 +84,99 @@ def window_of(x, y, z, w, window, out, i):
         out[i, 3] = 0.0
 
 
-@njit(cache=True, parallel=True, error_model="numpy")
-def transform(pos_object, eye_from_object, clip_from_eye, window, guard, pos_clip, pos_window, codes):
-    """``window`` is (x0, sx, y0, sy, z0, sz): x_w = x0 + sx * x_ndc, etc."""
-    m = eye_from_object
+@njit(forceinline=True, error_model="numpy")
+def _eye_homogeneous(pos_object, i, m):
+    """Vertex i's homogeneous eye position (ex, ey, ez, ew) under ``m``, eye_from_object."""
+    ox = pos_object[i, 0]
+    oy = pos_object[i, 1]
+    oz = pos_object[i, 2]
+    ow = pos_object[i, 3]
+    ex = m[0, 0] * ox + m[0, 1] * oy + m[0, 2] * oz + m[0, 3] * ow
+    ey = m[1, 0] * ox + m[1, 1] * oy + m[1, 2] * oz + m[1, 3] * ow
+    ez = m[2, 0] * ox + m[2, 1] * oy + m[2, 2] * oz + m[2, 3] * ow
+    ew = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
+    return ex, ey, ez, ew
+
+
+@njit(forceinline=True, error_model="numpy")
+def _clip_position(pos_object, i, eye_from_object, clip_from_eye):
+    """Vertex i's clip position (x, y, z, w): object to eye to clip space."""
     p = clip_from_eye
+    ex, ey, ez, ew = _eye_homogeneous(pos_object, i, eye_from_object)
+    x = p[0, 0] * ex + p[0, 1] * ey + p[0, 2] * ez + p[0, 3] * ew
+    y = p[1, 0] * ex + p[1, 1] * ey + p[1, 2] * ez + p[1, 3] * ew
+    z = p[2, 0] * ex + p[2, 1] * ey + p[2, 2] * ez + p[2, 3] * ew
+    w = p[3, 0] * ex + p[3, 1] * ey + p[3, 2] * ez + p[3, 3] * ew
+    return x, y, z, w
+
+
+@njit(forceinline=True, error_model="numpy")
+def _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i):
+    window_of(x, y, z, w, window, pos_window, i)
+    xy_fixed[i, 0] = snap_to_fixed(pos_window[i, 0])
+    xy_fixed[i, 1] = snap_to_fixed(pos_window[i, 1])
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def transform(pos_object, eye_from_object, clip_from_eye, window, guard, pos_window, xy_fixed, codes):
+    """``window`` is (x0, sx, y0, sy, z0, sz): x_w = x0 + sx * x_ndc, etc."""
     gx = guard[0]
     gy = guard[1]
     for i in prange(pos_object.shape[0]):
-        ox = pos_object[i, 0]
-        oy = pos_object[i, 1]
-        oz = pos_object[i, 2]
-        ow = pos_object[i, 3]
-        ex = m[0, 0] * ox + m[0, 1] * oy + m[0, 2] * oz + m[0, 3] * ow
-        ey = m[1, 0] * ox + m[1, 1] * oy + m[1, 2] * oz + m[1, 3] * ow
-        ez = m[2, 0] * ox + m[2, 1] * oy + m[2, 2] * oz + m[2, 3] * ow
-        ew = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
-        x = p[0, 0] * ex + p[0, 1] * ey + p[0, 2] * ez + p[0, 3] * ew
-        y = p[1, 0] * ex + p[1, 1] * ey + p[1, 2] * ez + p[1, 3] * ew
-        z = p[2, 0] * ex + p[2, 1] * ey + p[2, 2] * ez + p[2, 3] * ew
-        w = p[3, 0] * ex + p[3, 1] * ey + p[3, 2] * ez + p[3, 3] * ew
+        x, y, z, w = _clip_position(pos_object, i, eye_from_object, clip_from_eye)
+        codes[i] = outcode(x, y, z, w, gx, gy)
+        _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i)
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
+def clip_positions(pos_object, eye_from_object, clip_from_eye, pos_clip):
+    """(N, 4) clip positions, the same bits as ``transform`` derives its outputs from (for the clipper)."""
+    for i in prange(pos_object.shape[0]):
+        x, y, z, w = _clip_position(pos_object, i, eye_from_object, clip_from_eye)
         pos_clip[i, 0] = x
         pos_clip[i, 1] = y
         pos_clip[i, 2] = z
         pos_clip[i, 3] = w
-        codes[i] = outcode(x, y, z, w, gx, gy)
-        window_of(x, y, z, w, window, pos_window, i)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
-def window_from_clip(pos_clip, window, pos_window):
+def window_from_clip(pos_clip, window, pos_window, xy_fixed):
     for i in prange(pos_clip.shape[0]):
-        window_of(pos_clip[i, 0], pos_clip[i, 1], pos_clip[i, 2], pos_clip[i, 3], window, pos_window, i)
+        _window_and_fixed(pos_clip[i, 0], pos_clip[i, 1], pos_clip[i, 2], pos_clip[i, 3], window, pos_window,
+                          xy_fixed, i)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def classify(triangles, codes, out):
-    """Per triangle: INSIDE, REJECT (all vertices outside one plane) or CLIP."""
+    """Per triangle: INSIDE, REJECT (all vertices outside one plane, or one not finite) or CLIP.
+
+    ``triangles`` (T, 3) of any integer type; an index outside
+    ``[0, len(codes))`` is not read: its triangle is marked REJECT and
+    counted.  Returns (triangles to clip, triangles with a bad index), so
+    the caller needs no pass of its own over either.
+    """
+    n = codes.shape[0]
+    clips = 0
+    bad = 0
     for t in prange(triangles.shape[0]):
-        c0 = codes[triangles[t, 0]]
-        c1 = codes[triangles[t, 1]]
-        c2 = codes[triangles[t, 2]]
-        if (c0 & c1 & c2) & (REJECT_MASK | W_MIN):
+        i0 = triangles[t, 0]
+        i1 = triangles[t, 1]
+        i2 = triangles[t, 2]
+        if i0 < 0 or i0 >= n or i1 < 0 or i1 >= n or i2 < 0 or i2 >= n:
+            out[t] = REJECT
+            bad += 1
+            continue
+        c0 = codes[i0]
+        c1 = codes[i1]
+        c2 = codes[i2]
+        if ((c0 & c1 & c2) & (REJECT_MASK | W_MIN)) or ((c0 | c1 | c2) & NONFINITE):
             out[t] = REJECT
         elif (c0 | c1 | c2) & CLIP_MASK:
             out[t] = CLIP
+            clips += 1
         else:
             out[t] = INSIDE
+    return clips, bad
 
 
 NORMALS_AS_GIVEN, NORMALS_NORMALIZE, NORMALS_RESCALE = 0, 1, 2
@@ -150,14 +205,7 @@ def _eye_normal(normals, i, nm, mode, rescale):
 
 @njit(forceinline=True, error_model="numpy")
 def _eye_position(pos_object, i, m):
-    ox = pos_object[i, 0]
-    oy = pos_object[i, 1]
-    oz = pos_object[i, 2]
-    ow = pos_object[i, 3]
-    ex = m[0, 0] * ox + m[0, 1] * oy + m[0, 2] * oz + m[0, 3] * ow
-    ey = m[1, 0] * ox + m[1, 1] * oy + m[1, 2] * oz + m[1, 3] * ow
-    ez = m[2, 0] * ox + m[2, 1] * oy + m[2, 2] * oz + m[2, 3] * ow
-    ew = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
+    ex, ey, ez, ew = _eye_homogeneous(pos_object, i, m)
     if ew != 0.0 and ew != 1.0:
         ex /= ew
         ey /= ew

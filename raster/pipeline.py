@@ -249,12 +249,17 @@ def _positions(positions) -> np.ndarray:
     return np.ascontiguousarray(pos)
 
 
-def _copy_into(out: np.ndarray, a: np.ndarray) -> np.ndarray:
-    np.copyto(out, a, casting="unsafe")  # integer to int64, checked for range by the caller
-    return out
+# Index types the kernels take as they are; others are converted to int64 (kernels.vertex.classify).
+_NATIVE_INDEX = (np.dtype(np.int32), np.dtype(np.uint32), np.dtype(np.int64))
 
 
-def _triangles(triangles, n: int) -> np.ndarray:
+def _triangles(triangles) -> np.ndarray:
+    """(M, 3) C-contiguous indices of an integer type the kernels take; the range is checked by ``clip_stage``.
+
+    int32, uint32 and int64 pass unconverted (converting a million
+    triangles' uint32 indices to int64 every frame cost about 4 ms);
+    others go to int64 in the workspace.
+    """
     tris = np.asarray(triangles)
     if tris.size == 0:
         return np.zeros((0, 3), dtype=np.int64)
@@ -262,13 +267,24 @@ def _triangles(triangles, n: int) -> np.ndarray:
         raise ValueError(f"triangles must have shape (M, 3), got {tris.shape}")
     if not np.issubdtype(tris.dtype, np.integer):
         raise TypeError(f"triangles must be integers, got {tris.dtype}")
-    if tris.dtype != np.int64 or not tris.flags.c_contiguous:
-        tris = _copy_into(workspace.get("triangles", tris.shape, np.int64), tris)
-    lo, hi = tris.min(), tris.max()
-    if lo < 0 or hi >= n:
-        bad = int(np.flatnonzero(((tris < 0) | (tris >= n)).any(axis=1))[0])
-        raise ValueError(f"triangles row {bad} has an index outside [0, {n}): {tris[bad].tolist()}")
+    if tris.dtype not in _NATIVE_INDEX or not tris.flags.c_contiguous or not tris.dtype.isnative:
+        # Integer to int64 (uint64 beyond int64 wraps negative, which the range check refuses).
+        out = workspace.get("triangles", tris.shape, np.int64)
+        np.copyto(out, tris, casting="unsafe")
+        tris = out
     return tris
+
+
+def _bad_index(tris, n: int) -> None:
+    """Raise ValueError naming the first row of ``tris`` with an index outside [0, n)."""
+    bad = int(np.flatnonzero(((tris < 0) | (tris >= n)).any(axis=1))[0])
+    raise ValueError(f"triangles row {bad} has an index outside [0, {n}): {tris[bad].tolist()}")
+
+
+def _check_indices(tris, n: int) -> None:
+    """The range check for draws that return before ``clip_stage`` (which checks as it classifies)."""
+    if len(tris) and (tris.min() < 0 or tris.max() >= n):
+        _bad_index(tris, n)
 
 
 def _colors(colors, n: int, state: DrawState):
@@ -289,58 +305,76 @@ def _is_affine(state: DrawState, pos: np.ndarray) -> bool:
             and bool(np.all(pos[:, 3] == 1.0)))
 
 
-def transform_vertices(pos, state: DrawState):
+class Vertices(NamedTuple):
+    """The vertex stage's output (in the workspace): what setup and the clipper read per vertex."""
+
+    pos_window: np.ndarray  # (N, 4) float64 window x, y, z and 1/w
+    xy_fixed: np.ndarray  # (N, 2) int32 window x, y in setup's fixed point
+    codes: np.ndarray  # (N,) uint16 outcodes (kernels.vertex)
+    window: np.ndarray  # (6,) the viewport and depth-range transform (window_transform)
+    guard: np.ndarray  # (2,) guard-band half-extents in NDC (guard_band)
+
+
+def _matrices(state: DrawState):
+    return (np.ascontiguousarray(state.eye_from_object, dtype=np.float64),
+            np.ascontiguousarray(state.clip_from_eye, dtype=np.float64))
+
+
+def transform_vertices(pos, state: DrawState) -> Vertices:
     n = len(pos)
     # Kept from draw to draw like setup's rows: fresh arrays cost their page faults every frame
     # (24k vertices: 0.3 against 0.7 ms of process time).
-    pos_clip = workspace.get("pos_clip", (n, 4), np.float64)
-    pos_window = workspace.get("pos_window", (n, 4), np.float64)
-    codes = workspace.get("codes", (n,), np.uint16)
-    window = window_transform(state.viewport, state.depth_range)
-    guard = guard_band(state.viewport)
-    vertex.transform(pos, np.ascontiguousarray(state.eye_from_object, dtype=np.float64),
-                     np.ascontiguousarray(state.clip_from_eye, dtype=np.float64),
-                     window, guard, pos_clip, pos_window, codes)
-    return pos_clip, pos_window, codes, window, guard
+    out = Vertices(workspace.get("pos_window", (n, 4), np.float64), workspace.get("xy_fixed", (n, 2), np.int32),
+                   workspace.get("codes", (n,), np.uint16), window_transform(state.viewport, state.depth_range),
+                   guard_band(state.viewport))
+    vertex.transform(pos, *_matrices(state), out.window, out.guard, out.pos_window, out.xy_fixed, out.codes)
+    return out
 
 
-def clip_stage(tris, pos_clip, pos_window, colors, codes, window, guard):
+def clip_stage(tris, pos, state: DrawState, vertices: Vertices, colors):
     """Replace straddling triangles by their clipped fans, in submission order.
 
     ``colors`` stands for any per-vertex attributes, interpolated linearly in
-    clip space.  Returns (triangles, provoking, skip, pos_window, colors) for
-    setup.
+    clip space.  Returns (triangles, provoking, skip, vertices, colors) for
+    setup, ``vertices`` with the fans' vertices appended.  Raises ValueError
+    for an index outside the vertex arrays: the classification checks every
+    index before it reads one.  A vertex whose clip position is not finite
+    (NaN or infinite input, or finite input that overflowed in the
+    transforms) drops the triangles it belongs to, as Mesa drops them (its
+    outcode's ``NONFINITE`` bit).  Clip positions are made here, only when
+    some triangle is clipped.
     """
     cls = workspace.get("classes", (len(tris),), np.uint8)
-    vertex.classify(tris, codes, cls)
-    # A vertex whose clip position is not finite (NaN or infinite input, or finite input that
-    # overflowed in the transforms) drops the triangles it belongs to, as Mesa drops them.  One sum
-    # tells whether any is (it can only overflow where a coordinate is huge: then look closer).
-    with np.errstate(over="ignore", invalid="ignore"):
-        suspect = not np.isfinite(pos_clip.sum())
-    if suspect:
-        cls[(~np.isfinite(pos_clip).all(axis=1))[tris].any(axis=1)] = vertex.REJECT
+    clips, bad = vertex.classify(tris, vertices.codes, cls)
+    if bad:
+        _bad_index(tris, len(pos))
+    if clips == 0:
+        # cls is INSIDE (0) or REJECT: setup skips the nonzero ones.
+        return tris, tris[:, 2], cls, vertices, colors
     straddlers = np.flatnonzero(cls == vertex.CLIP)
     skip = cls == vertex.REJECT
-    if len(straddlers) == 0:
-        return tris, tris[:, 2], skip.view(np.uint8), pos_window, colors
     from .clip import clip_triangles
 
-    clipped = clip_triangles(pos_clip, colors, tris[straddlers], guard=tuple(guard))
-    n = len(pos_window)
+    pos_clip = np.empty((len(pos), 4))
+    vertex.clip_positions(pos, *_matrices(state), pos_clip)
+    clipped = clip_triangles(pos_clip, colors, tris[straddlers], guard=tuple(vertices.guard))
+    n = len(pos)
     new_window = np.empty((len(clipped.positions), 4))
-    vertex.window_from_clip(np.ascontiguousarray(clipped.positions), window, new_window)
-    pos_window = np.concatenate([pos_window, new_window])
+    new_fixed = np.empty((len(clipped.positions), 2), dtype=np.int32)
+    vertex.window_from_clip(np.ascontiguousarray(clipped.positions), vertices.window, new_window, new_fixed)
+    vertices = vertices._replace(pos_window=np.concatenate([vertices.pos_window, new_window]),
+                                 xy_fixed=np.concatenate([vertices.xy_fixed, new_fixed]))
     colors = np.concatenate([colors, np.asarray(clipped.attrs, dtype=np.float32)])
     keep = np.flatnonzero(cls != vertex.CLIP)
     source = straddlers[clipped.source]
-    # Fans go where their source triangle stood: np.insert keeps both orders.
+    # Fans go where their source triangle stood: np.insert keeps both orders (int64: the fans'
+    # vertices are numbered after the given ones).
     at = np.searchsorted(keep, source)
-    out_tris = np.insert(tris[keep], at, clipped.triangles + n, axis=0)
-    provoking = np.insert(tris[keep, 2], at, tris[source, 2])
+    out_tris = np.insert(tris[keep].astype(np.int64), at, clipped.triangles + n, axis=0)
+    provoking = np.insert(tris[keep, 2].astype(np.int64), at, tris[source, 2].astype(np.int64))
     out_skip = np.insert(skip[keep], at, False)
     return (np.ascontiguousarray(out_tris), np.ascontiguousarray(provoking),
-            out_skip.view(np.uint8), pos_window, colors)
+            out_skip.view(np.uint8), vertices, colors)
 
 
 def multisample_key(fb: Framebuffer, state: DrawState) -> int:
@@ -368,8 +402,14 @@ def flat_color_needed(key: int) -> bool:
     return not (key & (K.INTERP_COLOR | K.PHONG))
 
 
-def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, state, tiles_x, tiles, reach=0,
-                    flat=True) -> Setup:
+def offset_vertices(vertices: Vertices, sample_offset) -> None:
+    """Move the window positions by minus ``sample_offset`` (1/256 pixel) and snap them again, in place."""
+    vertices.pos_window[:, :2] -= np.asarray(sample_offset, dtype=np.float64) / setup_kernel.ONE
+    setup_kernel.snap(vertices.pos_window, vertices.xy_fixed)
+
+
+def setup_triangles(tris, provoking, skip, vertices: Vertices, shading: Shading, rect, state, tiles_x, tiles,
+                    reach=0, flat=True) -> Setup:
     t = len(tris)
     ws = workspace
     chunks = max(1, min(SETUP_CHUNKS, t // SETUP_CHUNK_TRIANGLES))
@@ -385,8 +425,9 @@ def setup_triangles(tris, provoking, skip, pos_window, shading: Shading, rect, s
         verts=ws.get("verts", (t, 3), np.int32),
         flat_color=ws.get("flat_color", (t,), np.uint32),
     )
-    setup_kernel.setup(tris, provoking, skip, pos_window, shading.attrs, shading.two_side, shading.secondary,
-                       rect, reach, _CULL[state.cull_face], state.front_face == "ccw", flat, tiles_x, *out)
+    setup_kernel.setup(tris, provoking, skip, vertices.xy_fixed, vertices.pos_window, shading.attrs,
+                       shading.two_side, shading.secondary, rect, reach, _CULL[state.cull_face],
+                       state.front_face == "ccw", flat, tiles_x, *out)
     return out
 
 
@@ -409,23 +450,21 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     """
     state.validate()
     pos = _positions(positions)
-    tris = _triangles(triangles, len(pos))
+    tris = _triangles(triangles)
     if len(tris) == 0:
         return
     cols, per_vertex = _colors(colors, len(pos), state)
-    if state.viewport[2] == 0 or state.viewport[3] == 0:
-        return  # GL allows an empty viewport; it draws nothing
     rect = draw_rect(fb, state)
-    if rect[0] >= rect[2] or rect[1] >= rect[3]:
-        return
-    pos_clip, pos_window, codes, window, guard = transform_vertices(pos, state)
+    if state.viewport[2] == 0 or state.viewport[3] == 0 or rect[0] >= rect[2] or rect[1] >= rect[3]:
+        _check_indices(tris, len(pos))
+        return  # GL allows an empty viewport; it draws nothing
+    vertices = transform_vertices(pos, state)
     shading = vertex_shading(state, pos, cols, normals)
     packed, shading, tex_col = texture_stage(state, pos, normals, shading, texcoords)
-    tris, provoking, skip, pos_window, attrs = clip_stage(tris, pos_clip, pos_window, shading.attrs, codes,
-                                                          window, guard)
+    tris, provoking, skip, vertices, attrs = clip_stage(tris, pos, state, vertices, shading.attrs)
     shading = shading._replace(attrs=attrs)
     if sample_offset is not None:
-        pos_window[:, :2] -= np.asarray(sample_offset, dtype=np.float64) / setup_kernel.ONE
+        offset_vertices(vertices, sample_offset)
     perspective = not _is_affine(state, pos)
     # Lit colours vary over a triangle even where the vertex colours are all one.
     varying = per_vertex or state.lighting is not None
@@ -442,13 +481,13 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     # order: setup's rows (about 110 bytes a triangle) and the bins stay bounded.
     for lo in range(0, len(tris), CHUNK_TRIANGLES):
         hi = min(lo + CHUNK_TRIANGLES, len(tris))
-        s = setup_triangles(tris[lo:hi], provoking[lo:hi], skip[lo:hi], pos_window, shading, rect, state,
+        s = setup_triangles(tris[lo:hi], provoking[lo:hi], skip[lo:hi], vertices, shading, rect, state,
                             fb.tiles_x, fb.tiles_x * fb.tiles_y, sample_reach(samples_key), flat)
         tile_start, tile_tris = bin_rows(s, fb.tiles_x)
         tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
         if len(tiles) == 0:
             continue
         run(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane, s.inv_area,
-            s.verts, s.flat_color, s.front, pos_window, shading.attrs, shading.width, two_side, shading.lights,
-            shading.material, shading.model, shading.cm, tex_col, texels, levels, tparams, env_color, tex_alpha,
-            fb.color, fb.depth)
+            s.verts, s.flat_color, s.front, vertices.pos_window, shading.attrs, shading.width, two_side,
+            shading.lights, shading.material, shading.model, shading.cm, tex_col, texels, levels, tparams, env_color,
+            tex_alpha, fb.color, fb.depth)

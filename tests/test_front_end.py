@@ -1,0 +1,164 @@
+"""The front end's pieces on their own: dense setup rows per chunk, one-pass binning, index types, bad input.
+
+Setup keeps a row only for a triangle that may cover a pixel centre, densely
+per chunk of triangles, and counts the tiles each row touches; binning lists
+row numbers per tile in submission order.  These tests rebuild what that
+must give from first principles (NumPy on the same snapped coordinates) and
+compare, with chunks small enough that a batch has many of them.
+"""
+
+import numpy as np
+import pytest
+
+from kernels import key as K
+from kernels.layout import TILE
+from kernels.setup import HALF, ONE, SUBPIXEL_BITS
+from raster import pipeline, shapes, transform
+from raster.framebuffer import Framebuffer
+from raster.state import DrawState
+
+
+def _soup(n, seed, size=0.08):
+    """n separate triangles (vertices 3k..3k+2 belong to triangle k) in NDC, some tiny, some large."""
+    rng = np.random.default_rng(seed)
+    centres = rng.uniform(-1.1, 1.1, (n, 1, 2))
+    scale = size * rng.choice([0.02, 0.2, 1.0, 6.0], size=(n, 1, 1), p=[0.4, 0.3, 0.25, 0.05])
+    xy = (centres + scale * rng.normal(size=(n, 3, 2))).reshape(-1, 2)
+    z = rng.uniform(-0.9, 0.9, (3 * n, 1))
+    pos = np.concatenate([xy, z, np.ones((3 * n, 1))], axis=1)
+    tris = np.arange(3 * n, dtype=np.int64).reshape(n, 3)
+    return pos, tris
+
+
+def _expected(pos_window, tris, rect, cull, front_ccw):
+    """(triangle numbers that get a row, in order; their pixel boxes), from the snapped vertices."""
+    fixed = np.floor(pos_window[:, :2] * ONE + 0.5).astype(np.int64)
+    x, y = fixed[tris, 0], fixed[tris, 1]
+    bx0 = np.maximum((x.min(axis=1) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[0])
+    by0 = np.maximum((y.min(axis=1) - HALF + ONE - 1) >> SUBPIXEL_BITS, rect[1])
+    bx1 = np.minimum((x.max(axis=1) - HALF) >> SUBPIXEL_BITS, rect[2] - 1)
+    by1 = np.minimum((y.max(axis=1) - HALF) >> SUBPIXEL_BITS, rect[3] - 1)
+    area = (x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0])
+    front = (area > 0) == front_ccw
+    keep = (bx0 <= bx1) & (by0 <= by1) & (area != 0)
+    if cull == "back":
+        keep &= front
+    elif cull == "front":
+        keep &= ~front
+    idx = np.flatnonzero(keep)
+    return idx, np.stack([bx0, by0, bx1, by1], axis=1)[idx]
+
+
+@pytest.mark.parametrize("cull", [None, "back", "front"])
+def test_rows_dense_per_chunk_and_bins_in_submission_order(monkeypatch, cull):
+    monkeypatch.setattr(pipeline, "SETUP_CHUNK_TRIANGLES", 64)  # many chunks of a few hundred triangles
+    n = 6000
+    pos, tris = _soup(n, seed=3)
+    fb = Framebuffer(200, 150)
+    state = DrawState(viewport=(0, 0, 200, 150), cull_face=cull)
+    rect = pipeline.draw_rect(fb, state)
+    vertices = pipeline.transform_vertices(pos, state)
+    tris, provoking, skip, vertices, _ = pipeline.clip_stage(tris, pos, state, vertices,
+                                                             np.zeros((len(pos), 4), np.float32))
+    shading = pipeline.Shading(np.zeros((len(pos), 4), np.float32), 4, False, False, *pipeline._NO_LIGHTS)
+    tiles = fb.tiles_x * fb.tiles_y
+    s = pipeline.setup_triangles(tris, provoking, skip, vertices, shading, rect, state, fb.tiles_x, tiles)
+    chunks = len(s.chunk_rows)
+    assert chunks == pipeline.SETUP_CHUNKS
+
+    want, want_box = _expected(vertices.pos_window, tris, rect, cull, True)
+    # Every chunk's rows are dense from its first triangle's number; together, the survivors in order.
+    rows = np.concatenate([np.arange(n * c // chunks, n * c // chunks + s.chunk_rows[c]) for c in range(chunks)])
+    got = s.verts[rows].min(axis=1) // 3  # triangle k owns vertices 3k..3k+2
+    np.testing.assert_array_equal(got, want)
+    np.testing.assert_array_equal(s.bbox[rows], want_box)
+    # Counter-clockwise (positive area) rows, and the facing they came with.
+    fixed = vertices.xy_fixed.astype(np.int64)
+    v = s.verts[rows]
+    x, y = fixed[v, 0], fixed[v, 1]
+    assert np.all((x[:, 1] - x[:, 0]) * (y[:, 2] - y[:, 0]) - (x[:, 2] - x[:, 0]) * (y[:, 1] - y[:, 0]) > 0)
+
+    tile_start, tile_tris = pipeline.bin_rows(s, fb.tiles_x)
+    row_of = {int(r): i for i, r in enumerate(rows)}
+    for k in range(tiles):
+        ty, tx = divmod(k, fb.tiles_x)
+        touches = ((want_box[:, 0] // TILE <= tx) & (want_box[:, 2] // TILE >= tx)
+                   & (want_box[:, 1] // TILE <= ty) & (want_box[:, 3] // TILE >= ty))
+        listed = [row_of[int(r)] for r in tile_tris[tile_start[k]:tile_start[k + 1]]]
+        assert listed == list(np.flatnonzero(touches)), f"tile {k}"
+
+
+def test_one_chunk_or_many_draw_the_same_image(monkeypatch):
+    pos, tris = _soup(3000, seed=5, size=0.3)
+    colors = np.random.default_rng(1).random((len(pos), 4)).astype(np.float32)
+    fb = Framebuffer(300, 260)
+    img = {}
+    for chunk in (64, 100_000):
+        monkeypatch.setattr(pipeline, "SETUP_CHUNK_TRIANGLES", chunk)
+        fb.clear(color=(0, 0, 0, 1), depth=1.0)
+        pipeline.draw(fb, DrawState(viewport=(0, 0, 300, 260), depth_test=True), pos, tris, colors)
+        img[chunk] = fb.read_color()
+    # One chunk or many: the same picture (submission order kept across chunks).
+    np.testing.assert_array_equal(img[64], img[100_000])
+    assert img[64].any()
+
+
+@pytest.mark.parametrize("near_far", [(0.5, 20.0), (2.9, 3.6)], ids=["inside", "far-clipped"])
+@pytest.mark.parametrize("shade_model", ["smooth", "flat"])
+def test_index_types_draw_the_same_image(near_far, shade_model):
+    pos, tris, normals = shapes.torus_with_triangles(4000, 1.0, 0.4)
+    pos = np.concatenate([pos, np.ones((len(pos), 1))], axis=1)
+    colors = shapes.normal_colors(normals)
+    state = DrawState(eye_from_object=transform.look_at((0.0, 1.6, 3.2), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+                      clip_from_eye=transform.perspective(45.0, 96 / 80, *near_far), viewport=(0, 0, 96, 80),
+                      depth_test=True, shade_model=shade_model)
+    fb = Framebuffer(96, 80)
+    wide = np.zeros((len(tris), 6), np.int64)
+    wide[:, ::2] = tris
+    images = []
+    # Kernels take int32, uint32 and int64 as they are; others, and a non-contiguous view, are converted.
+    for t in (tris.astype(np.int64), tris.astype(np.int32), tris.astype(np.uint32), tris.astype(np.uint16),
+              tris.astype(np.int16), wide[:, ::2]):
+        fb.clear(color=(0.1, 0.1, 0.1, 1.0), depth=1.0)
+        pipeline.draw(fb, state, pos, t, colors)
+        images.append(fb.read_color())
+    assert (images[0] != images[0][0, 0]).any(axis=2).mean() > 0.2
+    for img in images[1:]:
+        np.testing.assert_array_equal(img, images[0])
+
+
+@pytest.mark.parametrize("dtype", [np.int64, np.int32, np.uint32, np.uint16])
+@pytest.mark.parametrize("viewport", [(0, 0, 16, 16), (0, 0, 0, 0)], ids=["drawn", "empty viewport"])
+def test_an_index_out_of_range_names_its_row(dtype, viewport):
+    pos = np.array([[0, 0, 0, 1], [1, 0, 0, 1], [0, 1, 0, 1.0]])
+    tris = np.array([[0, 1, 2], [2, 1, 0], [0, 1, 7], [0, 1, 2]], dtype=dtype)
+    fb = Framebuffer(16, 16)
+    with pytest.raises(ValueError, match=r"triangles row 2 has an index outside \[0, 3\)"):
+        pipeline.draw(fb, DrawState(viewport=viewport), pos, tris)
+    if np.dtype(dtype).kind == "i":
+        tris[2, 2] = -1
+        with pytest.raises(ValueError, match="triangles row 2"):
+            pipeline.draw(fb, DrawState(viewport=viewport), pos, tris)
+    assert not fb.read_color().any()  # nothing drawn before the error
+
+
+def test_a_non_finite_vertex_drops_its_triangles_only():
+    pos, tris = _soup(50, seed=9, size=0.4)
+    colors = np.random.default_rng(2).random((len(pos), 4)).astype(np.float32)
+    fb = Framebuffer(64, 64)
+    state = DrawState(viewport=(0, 0, 64, 64), depth_test=True)
+    bad = pos.copy()
+    bad[3 * 7 + 1, 0] = np.nan
+    bad[3 * 20, 3] = np.inf
+    fb.clear(color=(0, 0, 0, 1), depth=1.0)
+    pipeline.draw(fb, state, bad, tris, colors)
+    got = fb.read_color()
+    fb.clear(color=(0, 0, 0, 1), depth=1.0)
+    pipeline.draw(fb, state, pos, np.delete(tris, [7, 20], axis=0), colors)
+    np.testing.assert_array_equal(got, fb.read_color())
+
+
+@pytest.mark.parametrize("bits, needed", [(K.INTERP_COLOR, False), (K.PHONG, False), (K.PHONG | K.TEXTURE, False),
+                                          (0, True), (K.TEXTURE, True), (K.DEPTH_TEST, True)])
+def test_flat_colour_is_set_up_for_the_keys_that_read_it(bits, needed):
+    assert pipeline.flat_color_needed(bits) is needed
