@@ -69,12 +69,13 @@ def snap(pos_window, xy_fixed):
 
 
 @njit(forceinline=True, error_model="numpy")
-def _edge(xa, ya, xb, yb, edge_ab, edge_c, t, k):
-    """Edge a->b as E = A X + B Y + C over fixed-point X, Y; stored for pixel centres.
+def _edge_coefficients(xa, ya, xb, yb):
+    """Edge a->b as E = A X + B Y + C over fixed-point X, Y: (A, B, C at the centre of pixel (0, 0)).
 
-    ``edge_ab`` keeps A and B (26 bits: int32); ``edge_c`` the value at the
-    centre of pixel (0, 0), A 128 + B 128 + C, so that the edge at pixel
-    (x, y) is ``256 A x + 256 B y + edge_c`` (50 bits: int64).
+    The third value is A 128 + B 128 + C, lowered by one on edges that do
+    not own the centres on them (the fill rule above), so that the edge at
+    pixel (x, y) is ``256 A x + 256 B y + C0`` and the centre is inside
+    where that is >= 0.
     """
     a = ya - yb
     b = xb - xa
@@ -83,9 +84,39 @@ def _edge(xa, ya, xb, yb, edge_ab, edge_c, t, k):
     dx = xb - xa
     if not (dy < 0 or (dy == 0 and dx > 0)):
         c -= 1
+    return a, b, c
+
+
+@njit(forceinline=True, error_model="numpy")
+def _store_edge(a, b, c, edge_ab, edge_c, t, k):
+    """Edge k of row t (``_edge_coefficients``): ``edge_ab`` keeps A and B (26 bits: int32),
+    ``edge_c`` the value at the centre of pixel (0, 0) (50 bits at a pixel: int64)."""
     edge_ab[t, 2 * k + 0] = a
     edge_ab[t, 2 * k + 1] = b
     edge_c[t, k] = c
+
+
+# A box of at most this many pixels is tested at its pixel centres in setup, and a triangle
+# that covers none of them gets no row: 59 % of the rows the 1M torus at 512x512 had reached the
+# raster kernel (and binning) for nothing, their one or two box pixels outside the triangle.
+COVER_TEST_PIXELS = 4
+
+
+@njit(forceinline=True, error_model="numpy")
+def _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1):
+    """Whether a pixel centre of the box is inside all three edges (``_edge_coefficients``).
+
+    The raster kernel's own test (kernels.raster: all three edges >= 0 at
+    the centre, in exact integers), so a triangle that fails here would
+    have drawn nothing.
+    """
+    for py in range(by0, by1 + 1):
+        for px in range(bx0, bx1 + 1):
+            x = px << SUBPIXEL_BITS
+            y = py << SUBPIXEL_BITS
+            if ((a0 * x + b0 * y + c0) | (a1 * x + b1 * y + c1) | (a2 * x + b2 * y + c2)) >= 0:
+                return True
+    return False
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -162,6 +193,12 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
             x1, x2 = x2, x1
             y1, y2 = y2, y1
             area = -area
+        a0, b0, c0 = _edge_coefficients(x1, y1, x2, y2)  # opposite vertex 0: lambda_0
+        a1, b1, c1 = _edge_coefficients(x2, y2, x0, y0)  # opposite vertex 1: lambda_1
+        a2, b2, c2 = _edge_coefficients(x0, y0, x1, y1)  # opposite vertex 2: lambda_2
+        if reach == 0 and (bx1 - bx0 + 1) * (by1 - by0 + 1) <= COVER_TEST_PIXELS:
+            if not _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1):
+                continue
         front[r] = is_front
         bbox[r, 0] = bx0
         bbox[r, 1] = by0
@@ -171,9 +208,9 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
         verts[r, 0] = i0
         verts[r, 1] = i1
         verts[r, 2] = i2
-        _edge(x1, y1, x2, y2, edge_ab, edge_c, r, 0)  # opposite vertex 0: lambda_0
-        _edge(x2, y2, x0, y0, edge_ab, edge_c, r, 1)  # opposite vertex 1: lambda_1
-        _edge(x0, y0, x1, y1, edge_ab, edge_c, r, 2)  # opposite vertex 2: lambda_2
+        _store_edge(a0, b0, c0, edge_ab, edge_c, r, 0)
+        _store_edge(a1, b1, c1, edge_ab, edge_c, r, 1)
+        _store_edge(a2, b2, c2, edge_ab, edge_c, r, 2)
         inv_area[r] = 1.0 / area
         # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
         # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.

@@ -12,7 +12,7 @@ import pytest
 
 from kernels import key as K
 from kernels.layout import TILE
-from kernels.setup import HALF, ONE, SUBPIXEL_BITS
+from kernels.setup import COVER_TEST_PIXELS, HALF, ONE, SUBPIXEL_BITS
 from raster import pipeline, shapes, transform
 from raster.framebuffer import Framebuffer
 from raster.state import DrawState
@@ -45,8 +45,34 @@ def _expected(pos_window, tris, rect, cull, front_ccw):
         keep &= front
     elif cull == "front":
         keep &= ~front
+    # A box of a few pixels with no pixel centre inside the triangle gets no row either.
+    small = keep & ((bx1 - bx0 + 1) * (by1 - by0 + 1) <= COVER_TEST_PIXELS)
+    for t in np.flatnonzero(small):
+        keep[t] = _covers_a_centre(x[t], y[t], bx0[t], by0[t], bx1[t], by1[t])
     idx = np.flatnonzero(keep)
     return idx, np.stack([bx0, by0, bx1, by1], axis=1)[idx]
+
+
+def _covers_a_centre(x, y, bx0, by0, bx1, by1):
+    """Whether a pixel centre of the box is inside the triangle (fixed point), by GL's fill rule.
+
+    A centre exactly on an edge counts for the left and bottom edges of the
+    counter-clockwise triangle only (kernels.setup's convention).
+    """
+    if (x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]) < 0:
+        x, y = x[[0, 2, 1]], y[[0, 2, 1]]
+    for py in range(by0, by1 + 1):
+        for px in range(bx0, bx1 + 1):
+            cx, cy = px * ONE + HALF, py * ONE + HALF
+            inside = True
+            for k in range(3):
+                xa, ya, xb, yb = x[k], y[k], x[(k + 1) % 3], y[(k + 1) % 3]
+                e = (xb - xa) * (cy - ya) - (yb - ya) * (cx - xa)  # > 0: left of a->b, inside
+                owns = (yb - ya) < 0 or ((yb - ya) == 0 and (xb - xa) > 0)
+                inside &= e > 0 or (e == 0 and owns)
+            if inside:
+                return True
+    return False
 
 
 @pytest.mark.parametrize("cull", [None, "back", "front"])
