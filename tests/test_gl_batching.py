@@ -109,6 +109,32 @@ def test_client_arrays_and_indices_are_read_at_each_draw(ctx, drawn):
     np.testing.assert_array_equal(c[t[1][0]], [0, 0, 1, 1])
 
 
+def test_pointers_set_again_each_frame_keep_the_copy_only_while_the_bytes_match(ctx, drawn):
+    # A program sets its pointers every frame: the kept copy moves to the new pointer and is
+    # used while the bytes are the same, whatever array object holds them.
+    pos = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], dtype=np.float32)
+    colors = np.array([[1, 0, 0, 1]] * 3, dtype=np.float32)
+    idx = np.array([0, 1, 2], dtype=np.uint32)
+    frames = [pos, pos.copy(), pos + np.float32(2.0), pos.copy()]  # same, same bytes, changed, back
+    for p in frames:
+        _arrays(p, colors)
+        gl.glDrawElements(gl.GL_TRIANGLES, 3, gl.GL_UNSIGNED_INT, idx)
+        gl.glFlush()
+    got = [d["positions"][d["triangles"][0], :3] for d in drawn]
+    for p, g in zip(frames, got):
+        np.testing.assert_array_equal(g, p.astype(np.float64))
+    # A big index list of GL_TRIANGLES keeps its own type and is copied at the draw.
+    n = 3000
+    big = np.ascontiguousarray(np.random.default_rng(0).uniform(-1, 1, (n, 3)), dtype=np.float32)
+    order = np.arange(n, dtype=np.uint32)[::-1].copy()
+    _arrays(big, np.ones((n, 4), np.float32))
+    gl.glDrawElements(gl.GL_TRIANGLES, n, gl.GL_UNSIGNED_INT, order)
+    order[:] = 0  # after the draw: changes nothing
+    gl.glFlush()
+    t = drawn[-1]["triangles"]
+    np.testing.assert_array_equal(t.ravel(), np.arange(n)[::-1])
+
+
 def test_the_same_indices_under_another_mode_are_not_confused(ctx, drawn):
     pos = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]], dtype=np.float32)
     gl.glEnableClientState(gl.GL_VERTEX_ARRAY)

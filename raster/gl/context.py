@@ -116,6 +116,19 @@ class ClientArray:
     snapshot: tuple | None = None  # (count, the array's bytes, converted rows): raster.gl.geometry._snapshot
 
 
+def keep_pointer(ctx, which, spec: ClientArray) -> None:
+    """Make ``spec`` the client array ``which``, with the previous one's snapshot if laid out alike.
+
+    A program sets its pointers again every frame; the snapshot is checked
+    against the array's bytes at each draw (``raster.gl.geometry._snapshot``),
+    so carrying it over can only save a conversion, never keep a stale one.
+    """
+    old = ctx.arrays.get(which)
+    if old is not None and old.snapshot is not None and (old.size, old.gl_type, old.stride) == (
+            spec.size, spec.gl_type, spec.stride):
+        spec.snapshot = old.snapshot
+    ctx.arrays[which] = spec
+
 @dataclass(slots=True)
 class _Segment:
     # Arrays are the context's own and may be shared between segments (raster.gl.geometry keeps
@@ -124,7 +137,7 @@ class _Segment:
     positions: np.ndarray  # (N, 4) float64, object space
     colors: np.ndarray | None  # (N, 4) float32, not yet clamped (the context's own copy), or None
     color: tuple  # the constant colour when ``colors`` is None (clamped unless lit)
-    triangles: np.ndarray  # (M, 3) int64 into this segment's vertices
+    triangles: np.ndarray  # (M, 3) integers into this segment's vertices (int64, or a GL_TRIANGLES list's own type)
     normals: np.ndarray | None = None  # (N, 3) float64 object-space normals (lit draws), or None
     normal: tuple = (0.0, 0.0, 1.0)  # the constant normal when ``normals`` is None
     texcoords: np.ndarray | None = None  # (N, 4) float64 texture coordinates (textured draws), or None
@@ -525,7 +538,7 @@ class Context:
         # Writeable copies of shared read-only snapshots (a one-segment batch): the kernels are
         # compiled for writeable arrays, and a read-only one would compile another variant.
         positions = _writeable(np.ascontiguousarray(positions))
-        triangles = _writeable(np.ascontiguousarray(triangles, dtype=np.int64))
+        triangles = _writeable(np.ascontiguousarray(triangles))  # any integer type the pipeline takes
         if tex is not None:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals,
                           texcoords=texcoords)

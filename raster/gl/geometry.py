@@ -480,7 +480,8 @@ def _set_pointer(ctx, which, size, gl_type, stride, pointer, sizes, types):
     dtype = lookup(types, gl_type)
     dtype = types[dtype]
     dtype = dtype[0] if isinstance(dtype, tuple) else dtype
-    ctx.arrays[which] = ClientArray(size, gl_type, stride, _pointer_data(pointer, dtype))
+    _context.keep_pointer(ctx, which, ClientArray(size, gl_type, stride, _pointer_data(pointer, dtype)))
+
 
 
 @gl_function()
@@ -522,7 +523,8 @@ def glNormalPointer(ctx, type, stride, pointer):
     gl_type, stride = enum(type), enum(stride)
     dtype = _NORMAL_TYPES[lookup(_NORMAL_TYPES, gl_type)][0]
     non_negative(stride)
-    ctx.arrays[c.GL_NORMAL_ARRAY] = ClientArray(3, gl_type, stride, _pointer_data(pointer, dtype))
+    spec = ClientArray(3, gl_type, stride, _pointer_data(pointer, dtype))
+    _context.keep_pointer(ctx, c.GL_NORMAL_ARRAY, spec)
 
 
 def _typed_normal_pointer(name, gl_type, dtype):
@@ -555,9 +557,12 @@ def _rows(spec: ClientArray, count: int) -> np.ndarray:
 
 # Client arrays up to this size are kept converted while their bytes stay the same: a scene
 # that draws one small mesh many times (a cube per object) converts it once, and a draw costs
-# a comparison of the caller's bytes instead of a conversion.  Larger arrays are converted
-# at each draw (a copy either way).
-SNAPSHOT_BYTES = 1 << 16
+# a comparison of the caller's bytes instead of a conversion.  A big mesh redrawn each frame
+# gains too: a copy and a memcmp of its bytes cost less than the conversion to float64 and
+# the finiteness check of the positions (the lit 100k torus: about 2 ms a frame).  Larger
+# arrays are converted at each draw (a copy either way), so at most about four times this
+# much is kept per client array.
+SNAPSHOT_BYTES = 1 << 24
 
 
 def _snapshot(spec: ClientArray, count: int, convert) -> np.ndarray:
@@ -668,7 +673,18 @@ _elements: dict = {}
 
 
 def _element_triangles(mode: int, count: int, idx: np.ndarray):
-    """(triangles (M, 3) int64 into the vertex arrays, vertices read) for the first ``count`` indices."""
+    """(triangles (M, 3) into the vertex arrays, vertices read) for the first ``count`` indices.
+
+    GL_TRIANGLES' indices are the triangles themselves: copied (the draw is
+    deferred, GL reads the indices now) in their own type if the pipeline
+    takes it, uint32 otherwise; a 100k-triangle mesh's list had cost a
+    conversion to int64 and a gather through an index table, about 5 ms a
+    draw.  Other modes gather through ``assembly.triangles`` in int64.
+    """
+    if mode == c.GL_TRIANGLES:
+        rows = idx[:count - count % 3].reshape(-1, 3)
+        tris = rows.astype(np.uint32 if rows.dtype.itemsize < 4 else rows.dtype)  # always a copy
+        return tris, (int(tris.max()) + 1 if len(tris) else 0)
     idx = idx[:count].astype(np.int64)
     # Indexed quads take the same diagonal whatever the shade model (assembly.quad_split).
     tris = idx[assembly.triangles(mode, count, assembly.quad_split(indexed=True, flat=False))]

@@ -734,8 +734,8 @@ def glTexCoordPointer(ctx, size, type, stride, pointer):
     dtype = TEXCOORD_TYPES[lookup(TEXCOORD_TYPES, gl_type)]
     if pointer is None or isinstance(pointer, int):
         raise TypeError("raster.gl has no buffer objects: pass the array itself as the pointer")
-    ctx.arrays[c.GL_TEXTURE_COORD_ARRAY] = ClientArray(size, gl_type, stride,
-                                                       np.ravel(np.asarray(pointer, dtype=dtype)))
+    _context.keep_pointer(ctx, c.GL_TEXTURE_COORD_ARRAY,
+                          ClientArray(size, gl_type, stride, np.ravel(np.asarray(pointer, dtype=dtype))))
 
 
 def _typed(name, gl_type, dtype):
