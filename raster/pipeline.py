@@ -23,8 +23,10 @@ ranges again because nothing may reach a kernel unchecked.
 from __future__ import annotations
 
 import threading
+from contextlib import contextmanager
 from typing import NamedTuple
 
+import numba
 import numpy as np
 
 from kernels import binning, key as K, multisample, raster as raster_kernel, setup as setup_kernel, vertex
@@ -437,6 +439,27 @@ def bin_rows(s: Setup, tiles_x: int):
     return binning.bin_triangles(s.chunk_rows, s.tile_counts, s.bbox, tiles_x, tile_tris)
 
 
+# Batches smaller than this run the vertex stage, setup and binning on the calling thread: each
+# parallel kernel wakes the other threads, which on an idle machine costs more than a few
+# thousand triangles' work (1k torus, 512x512: the four front-end kernels took about 0.9 ms on
+# two threads and 0.2 ms on one).  The raster kernel always runs on all threads.
+SERIAL_TRIANGLES = 8192
+
+
+@contextmanager
+def _front_end_threads(serial: bool):
+    """Numba's thread count for the front-end kernels: 1 when ``serial`` (thread-local, restored)."""
+    if not serial:
+        yield
+        return
+    n = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(n)
+
+
 def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, normals=None, texcoords=None, *,
          specialised: bool = True, sample_offset=None) -> None:
     """Render one batch of triangles into ``fb`` (see the module docstring).
@@ -458,10 +481,12 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     if state.viewport[2] == 0 or state.viewport[3] == 0 or rect[0] >= rect[2] or rect[1] >= rect[3]:
         _check_indices(tris, len(pos))
         return  # GL allows an empty viewport; it draws nothing
-    vertices = transform_vertices(pos, state)
-    shading = vertex_shading(state, pos, cols, normals)
-    packed, shading, tex_col = texture_stage(state, pos, normals, shading, texcoords)
-    tris, provoking, skip, vertices, attrs = clip_stage(tris, pos, state, vertices, shading.attrs)
+    serial = len(tris) < SERIAL_TRIANGLES and len(pos) < SERIAL_TRIANGLES
+    with _front_end_threads(serial):
+        vertices = transform_vertices(pos, state)
+        shading = vertex_shading(state, pos, cols, normals)
+        packed, shading, tex_col = texture_stage(state, pos, normals, shading, texcoords)
+        tris, provoking, skip, vertices, attrs = clip_stage(tris, pos, state, vertices, shading.attrs)
     shading = shading._replace(attrs=attrs)
     if sample_offset is not None:
         offset_vertices(vertices, sample_offset)
@@ -481,9 +506,10 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     # order: setup's rows (about 110 bytes a triangle) and the bins stay bounded.
     for lo in range(0, len(tris), CHUNK_TRIANGLES):
         hi = min(lo + CHUNK_TRIANGLES, len(tris))
-        s = setup_triangles(tris[lo:hi], provoking[lo:hi], skip[lo:hi], vertices, shading, rect, state,
-                            fb.tiles_x, fb.tiles_x * fb.tiles_y, sample_reach(samples_key), flat)
-        tile_start, tile_tris = bin_rows(s, fb.tiles_x)
+        with _front_end_threads(serial):
+            s = setup_triangles(tris[lo:hi], provoking[lo:hi], skip[lo:hi], vertices, shading, rect, state,
+                                fb.tiles_x, fb.tiles_x * fb.tiles_y, sample_reach(samples_key), flat)
+            tile_start, tile_tris = bin_rows(s, fb.tiles_x)
         tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
         if len(tiles) == 0:
             continue
