@@ -255,3 +255,104 @@ def test_loaded_matrices_take_the_per_object_calls(ctx, load):
     base = np.asarray(m.T, dtype=np.float32).astype(np.float64).T if load.endswith("f") else m
     want = base @ transform.translate(1.0, -2.0, 0.5) @ transform.rotate(33.0, 0.0, 1.0, 1.0) @ transform.scale(2.0, 1.0, 0.5)
     np.testing.assert_allclose(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX).T, want, rtol=1e-12, atol=1e-12)
+
+
+def _big_lit_mesh(n):
+    rng = np.random.default_rng(11)
+    pos = np.ascontiguousarray(rng.uniform(-1, 1, (n, 3)), dtype=np.float32)
+    normals = np.ascontiguousarray(rng.normal(size=(n, 3)), dtype=np.float32)
+    colors = np.ascontiguousarray(rng.uniform(0, 1, (n, 4)), dtype=np.float32)
+    return pos, normals, colors
+
+
+@pytest.mark.parametrize("memcmp", [True, False], ids=["memcmp", "numpy"])
+@pytest.mark.parametrize("mode, index_type", [(gl.GL_TRIANGLES, np.uint32), (gl.GL_TRIANGLES, np.uint16),
+                                               (gl.GL_TRIANGLE_STRIP, np.uint32)])
+def test_big_arrays_redrawn_each_frame_draw_their_new_contents(ctx, drawn, monkeypatch, memcmp, mode, index_type):
+    # Arrays beyond geometry.MEMCMP_BYTES and index lists beyond ELEMENTS_CACHED are compared
+    # in place (libc's memcmp, or NumPy without it) with the copies kept from the last draw.
+    from raster.gl import geometry
+
+    if not memcmp:
+        monkeypatch.setattr(geometry, "_memcmp", None)
+    n = 9000  # 108 KB of positions, 18k-27k indices
+    pos, normals, colors = _big_lit_mesh(n)
+    rng = np.random.default_rng(12)
+    idx = np.ascontiguousarray(rng.integers(0, n, 3 * n), dtype=index_type)
+    assert pos.nbytes > geometry.MEMCMP_BYTES and idx.size > geometry.ELEMENTS_CACHED
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_COLOR_MATERIAL)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    gl_type = {np.uint32: gl.GL_UNSIGNED_INT, np.uint16: gl.GL_UNSIGNED_SHORT}[index_type]
+
+    def frame():
+        _arrays(pos, colors)
+        gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+        gl.glDrawElements(mode, idx.size, gl_type, idx)
+        gl.glFlush()
+        d = drawn[-1]
+        return d["positions"][:, :3], d["triangles"], d["normals"], d["colors"]
+
+    def check(got):
+        p, t, nrm, col = got
+        np.testing.assert_array_equal(p, pos.astype(np.float64))
+        np.testing.assert_array_equal(nrm, normals.astype(np.float64))
+        np.testing.assert_array_equal(col, colors)
+        if mode == gl.GL_TRIANGLES:
+            np.testing.assert_array_equal(t.ravel(), idx)
+        else:
+            np.testing.assert_array_equal(t[:2], [[idx[0], idx[1], idx[2]], [idx[2], idx[1], idx[3]]])
+            np.testing.assert_array_equal(t[-1, 2], idx[-1])
+
+    check(frame())
+    check(frame())  # unchanged: the kept copies
+    pos[-1, 2] = 7.0  # the last byte of each array: a comparison that stops short misses it
+    normals[-1, 2] = -3.0
+    colors[-1, 3] = 0.25
+    idx[-1] = 5
+    check(frame())
+    pos[0, 0] = -7.0
+    idx[0] = 6
+    check(frame())
+    check(frame())
+
+
+def test_the_pipeline_gets_the_kept_copies_without_copying_and_leaves_them_unchanged(ctx):
+    # One big draw per batch: the flush hands the pipeline the writeable base of the kept
+    # read-only arrays; a real draw (clipped: the mesh crosses the near plane) must not write them.
+    from raster.gl import geometry
+
+    n = 9000
+    pos, normals, colors = _big_lit_mesh(n)
+    pos[:, 2] *= 4.0
+    idx = np.arange(3 * (n // 3), dtype=np.uint32)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glFrustum(-1, 1, -1, 1, 1, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glTranslated(0.0, 0.0, -2.0)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    seen = []
+    real = geometry.pipeline.draw
+
+    def spy(fb, state, positions, triangles, colors=None, normals=None, texcoords=None):
+        seen.append((positions, triangles, normals))
+        real(fb, state, positions, triangles, colors, normals=normals, texcoords=texcoords)
+
+    geometry.pipeline.draw = spy
+    try:
+        for _ in range(2):
+            _arrays(pos, colors)
+            gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+            gl.glDrawElements(gl.GL_TRIANGLES, idx.size, gl.GL_UNSIGNED_INT, idx)
+            gl.glFinish()
+    finally:
+        geometry.pipeline.draw = real
+    (p0, t0, n0), (p1, t1, n1) = seen
+    assert p0 is p1 and t0 is t1 and n0 is n1  # the same kept arrays, no copy per frame
+    assert all(a.flags.writeable for a in (p1, t1, n1))
+    np.testing.assert_array_equal(p1[:, :3], pos.astype(np.float64))
+    np.testing.assert_array_equal(p1[:, 3], 1.0)
+    np.testing.assert_array_equal(t1.ravel(), idx)
+    np.testing.assert_array_equal(n1, normals.astype(np.float64))

@@ -195,6 +195,9 @@ class Context:
         self.stacks = {mode: [np.eye(4)] for mode in MAX_STACK_DEPTH}
 
         self.arrays: dict[int, ClientArray] = {}
+        # (mode, count, index type) -> (the indices' bytes, triangles, vertex count) of long
+        # index lists (raster.gl.geometry._long_elements)
+        self.element_lists: dict = {}
 
         # -- lighting (raster.gl.lightstate): lights in eye space, GL's defaults
         self.lights = [lightstate.default_light(i) for i in range(lightstate.MAX_LIGHTS)]
@@ -232,6 +235,7 @@ class Context:
         self.state_serial = 0
         self._key_cache = None  # (serial, projection, texture matrix, modelview or None, lit, key)
         self._finite_positions = None  # the last positions array found all finite
+        self._kept_colors = None  # (snapshot, prepare, prepared colours): _prepared_colors
 
     # -- being current --------------------------------------------------------
 
@@ -414,6 +418,18 @@ class Context:
                 seg.texcoords = texcoords
         self._segments.append(seg)
 
+    def _prepared_colors(self, colors: np.ndarray, prepare) -> np.ndarray:
+        """``prepare(colors)`` (clamped, or NaN as 1), kept for a snapshot: a read-only array
+        raster.gl owns holds the same colours as long as it exists (a big mesh redrawn each
+        frame prepares its colours once)."""
+        kept = self._kept_colors
+        if kept is not None and kept[0] is colors and kept[1] is prepare:
+            return kept[2]
+        out = prepare(colors)
+        if not colors.flags.writeable:
+            self._kept_colors = (colors, prepare, out)
+        return out
+
     def _draw_state(self, lit: bool) -> DrawState:
         key = self._batch_key
         return DrawState(
@@ -477,7 +493,7 @@ class Context:
                 if all(s.normals is None for s in segments) and len({s.normal for s in segments}) == 1:
                     state.normal = segments[0].normal
                 else:
-                    normals = np.concatenate([_object_normals(s) for s in segments])
+                    normals = _joined_normals(segments)
             else:
                 normals = _eye_normals(segments, lit.normals)
                 lit.normals = "as_given"  # done here, per segment
@@ -514,13 +530,16 @@ class Context:
                         parts.append(np.broadcast_to(np.asarray(s.color, np.float32), (len(s.positions), 4)))
                     else:
                         parts.append(s.colors)
-                colors = prepare(np.concatenate(parts) if len(parts) > 1 else parts[0])
+                colors = (self._prepared_colors(parts[0], prepare) if len(parts) == 1
+                          else prepare(np.concatenate(parts)))
 
         texcoords = None
         tex = state.texture
         if tex is not None:
             if all(s.texcoords is None for s in segments) and len({s.texcoord for s in segments}) == 1:
                 state.texcoord = segments[0].texcoord
+            elif len(segments) == 1:
+                texcoords = first.texcoords
             else:
                 texcoords = np.concatenate([
                     s.texcoords if s.texcoords is not None
@@ -531,14 +550,18 @@ class Context:
                 if all(s.normals is None for s in segments) and len({s.normal for s in segments}) == 1:
                     state.normal = segments[0].normal
                 else:
-                    normals = np.concatenate([_object_normals(s) for s in segments])
+                    normals = _joined_normals(segments)
 
         self.pipeline_draws += 1
         self.segments_drawn += len(segments)
-        # Writeable copies of shared read-only snapshots (a one-segment batch): the kernels are
-        # compiled for writeable arrays, and a read-only one would compile another variant.
+        # The writeable bases of shared read-only snapshots (a one-segment batch): the kernels
+        # are compiled for writeable arrays, and a read-only one would compile another variant.
         positions = _writeable(np.ascontiguousarray(positions))
         triangles = _writeable(np.ascontiguousarray(triangles))  # any integer type the pipeline takes
+        if normals is not None:
+            normals = _writeable(normals)
+        if texcoords is not None:
+            texcoords = _writeable(texcoords)
         if tex is not None:
             pipeline.draw(self.framebuffer, state, positions, triangles, colors, normals=normals,
                           texcoords=texcoords)
@@ -549,7 +572,16 @@ class Context:
 
 
 def _writeable(a: np.ndarray) -> np.ndarray:
-    return a if a.flags.writeable else a.copy()
+    """``a`` as a writeable array for the pipeline (which only reads it): the writeable base of
+    one of raster.gl's read-only views (``geometry.read_only``), else a copy."""
+    if a.flags.writeable:
+        return a
+    base = a.base
+    if (type(base) is np.ndarray and base.flags.writeable and base.shape == a.shape
+            and base.strides == a.strides and base.dtype == a.dtype
+            and base.__array_interface__["data"][0] == a.__array_interface__["data"][0]):
+        return base
+    return a.copy()
 
 
 def _finite_segments(segments: list):
@@ -568,6 +600,13 @@ def _finite_segments(segments: list):
     if (mats == mats[0]).all():
         return segments, mats[0]
     return segments, mats
+
+
+def _joined_normals(segments: list) -> np.ndarray:
+    """The segments' object-space normals, one after another (a lone segment's as they are)."""
+    if len(segments) == 1:
+        return _object_normals(segments[0])
+    return np.concatenate([_object_normals(s) for s in segments])
 
 
 def _object_normals(s: _Segment) -> np.ndarray:

@@ -17,6 +17,8 @@ are valid GL but outside raster's subset and raise ``NotImplementedError``.
 
 from __future__ import annotations
 
+import ctypes
+import ctypes.util
 from dataclasses import astuple
 
 import numpy as np
@@ -558,11 +560,53 @@ def _rows(spec: ClientArray, count: int) -> np.ndarray:
 # Client arrays up to this size are kept converted while their bytes stay the same: a scene
 # that draws one small mesh many times (a cube per object) converts it once, and a draw costs
 # a comparison of the caller's bytes instead of a conversion.  A big mesh redrawn each frame
-# gains too: a copy and a memcmp of its bytes cost less than the conversion to float64 and
-# the finiteness check of the positions (the lit 100k torus: about 2 ms a frame).  Larger
-# arrays are converted at each draw (a copy either way), so at most about four times this
-# much is kept per client array.
+# gains too: a memcmp of its bytes costs a fifth of the conversion to float64 and the
+# finiteness check of the positions (the lit 1M torus: 0.4 ms per array against 2.4 ms).
+# Larger arrays are converted at each draw (a copy either way), so at most about four times
+# this much is kept per client array.
 SNAPSHOT_BYTES = 1 << 24
+# Below this many bytes a copy and ``==`` cost less than a call of memcmp through ctypes (~2 us).
+MEMCMP_BYTES = 1 << 16
+
+
+def _libc_memcmp():
+    """libc's ``memcmp`` through ctypes, or None where it cannot be loaded (then NumPy compares)."""
+    try:
+        fn = ctypes.CDLL(ctypes.util.find_library("c")).memcmp
+    except (OSError, TypeError, AttributeError):
+        return None
+    fn.restype = ctypes.c_int
+    fn.argtypes = (ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t)
+    return fn
+
+
+_memcmp = _libc_memcmp()
+
+
+def same_bytes(data: np.ndarray, raw) -> bool:
+    """Whether ``data`` holds exactly the bytes ``raw`` (bytes, or a C-contiguous array); a large contiguous array is compared in
+    place (a ``tobytes`` copy of 6 MB cost 1.5 ms and page faults, memcmp 0.4 ms)."""
+    n = data.nbytes
+    kept_array = isinstance(raw, np.ndarray)  # a contiguous copy raster.gl keeps (an index list)
+    if n != (raw.nbytes if kept_array else len(raw)):
+        return False
+    if n < MEMCMP_BYTES or not data.flags.c_contiguous:
+        return data.tobytes() == (raw.tobytes() if kept_array else raw)
+    if _memcmp is None:
+        kept = raw.reshape(-1).view(np.uint8) if kept_array else np.frombuffer(raw, dtype=np.uint8)
+        return bool(np.array_equal(data.reshape(-1).view(np.uint8), kept))
+    return _memcmp(data.ctypes.data, raw.ctypes.data if kept_array else raw, n) == 0
+
+
+def read_only(a: np.ndarray) -> np.ndarray:
+    """A read-only view of ``a``, an array raster.gl owns and never writes again.
+
+    Queued draws share the view; the flush hands the pipeline its writeable base
+    (``raster.gl.context._writeable``), which reads it and never writes it.
+    """
+    view = a.view()
+    view.flags.writeable = False
+    return view
 
 
 def _snapshot(spec: ClientArray, count: int, convert) -> np.ndarray:
@@ -574,12 +618,11 @@ def _snapshot(spec: ClientArray, count: int, convert) -> np.ndarray:
     data = spec.data
     if data.nbytes > SNAPSHOT_BYTES:
         return convert(_rows(spec, count))
-    raw = data.tobytes()
     kept = spec.snapshot
-    if kept is not None and kept[0] == count and kept[1] == raw:
+    if kept is not None and kept[0] == count and same_bytes(data, kept[1]):
         return kept[2]
-    out = convert(_rows(spec, count))
-    out.flags.writeable = False
+    raw = data.tobytes()
+    out = read_only(convert(_rows(spec, count)))
     spec.snapshot = (count, raw, out)
     return out
 
@@ -691,6 +734,34 @@ def _element_triangles(mode: int, count: int, idx: np.ndarray):
     return tris, (int(idx.max()) + 1 if len(tris) else 0)
 
 
+# Long index lists kept per context (at most this many at a time, each up to SNAPSHOT_BYTES).
+LONG_ELEMENT_LISTS = 8
+
+
+def _long_elements(ctx, mode: int, count: int, idx: np.ndarray):
+    """``_element_triangles`` of a list longer than ELEMENTS_CACHED, kept while its bytes are the same.
+
+    A big mesh redrawn each frame: a memcmp of its indices instead of a copy (and, for other
+    modes than GL_TRIANGLES, a conversion) and a max over them (the lit 1M torus: 0.9 ms
+    against 3.5 ms).  A GL_TRIANGLES list of 32-bit indices is compared with the kept
+    triangles themselves (the same bytes).
+    """
+    head = idx if idx.size == count else idx[:count]
+    if head.nbytes > SNAPSHOT_BYTES:
+        return _element_triangles(mode, count, idx)
+    key = (mode, count, idx.dtype.char)
+    kept = ctx.element_lists.get(key)
+    if kept is not None and same_bytes(head, kept[0]):
+        return kept[1], kept[2]
+    tris, n = _element_triangles(mode, count, idx)
+    tris = read_only(tris)
+    same = mode == c.GL_TRIANGLES and count % 3 == 0 and tris.dtype == head.dtype
+    if len(ctx.element_lists) >= LONG_ELEMENT_LISTS:
+        ctx.element_lists.clear()
+    ctx.element_lists[key] = (tris if same else head.tobytes(), tris, n)
+    return tris, n
+
+
 # (mode, index type) -> index dtype for every valid pair: one lookup validates both.
 _ELEMENT_CALLS = {(m, t): np.dtype(d) for m in assembly.TRIANGLE_MODES for t, d in _INDEX_TYPES.items()}
 
@@ -719,11 +790,10 @@ def _draw_elements(ctx, mode, count, gl_type, indices):
             if len(_elements) >= 256:
                 _elements.clear()
             tris, n = _element_triangles(mode, count, idx)
-            tris.flags.writeable = False
-            found = _elements[key] = (tris, n)
+            found = _elements[key] = (read_only(tris), n)
         tris, n = found
     else:
-        tris, n = _element_triangles(mode, count, idx)
+        tris, n = _long_elements(ctx, mode, count, idx)
     if len(tris) == 0:
         return
     _arrays_draw(ctx, mode, n, tris)
