@@ -680,21 +680,33 @@ def sample_block_one_level(texels, levels, params, ts, tt, lam, tr, tg, tb, ta, 
     """
     e1, e2, g, lin = select_levels_on(lam[0], params, min_filter, mag_filter, side)
     same = True
+    blend = False
     wq = stack_empty(16, np.int32)
     for q in range(16):
         d1, d2, f, linear = select_levels_on(lam[q], params, min_filter, mag_filter, side)
         same &= (d1 == e1) & (d2 == e2) & (linear == lin)
         wq[q] = mip_weight(f)
+        blend |= wq[q] != 0
     if not same:
         return False
     r1 = np.uint32(e1)
-    r2 = np.uint32(e2)
     o1, w1, h1 = levels[r1, 0], levels[r1, 1], levels[r1, 2]
-    o2, w2, h2 = levels[r2, 0], levels[r2, 1], levels[r2, 2]
+    if (min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR) and blend:
+        r2 = np.uint32(e2)
+        o2, w2, h2 = levels[r2, 0], levels[r2, 1], levels[r2, 2]
+        for k in range(64):
+            p = level_packed(texels, o1, w1, h1, ts[k], tt[k], lin, wrap_s, wrap_t)
+            p = lerp_packed(p, level_packed(texels, o2, w2, h2, ts[k], tt[k], lin, wrap_s, wrap_t), wq[quad_of(k)])
+            tr[k] = unorm8(p, 0)
+            tg[k] = unorm8(p, 8)
+            tb[k] = unorm8(p, 16)
+            ta[k] = unorm8(p, 24)
+        return True
+    # No quad blends (every weight trunc(256 f) is 0, as for a lambda that is a whole number): the
+    # second level's lerp would give the first level's texel exactly, and llvmpipe skips it too
+    # (lp_build_sample_mipmap's need_lerp).
     for k in range(64):
         p = level_packed(texels, o1, w1, h1, ts[k], tt[k], lin, wrap_s, wrap_t)
-        if min_filter == NEAREST_MIPMAP_LINEAR or min_filter == LINEAR_MIPMAP_LINEAR:
-            p = lerp_packed(p, level_packed(texels, o2, w2, h2, ts[k], tt[k], lin, wrap_s, wrap_t), wq[quad_of(k)])
         tr[k] = unorm8(p, 0)
         tg[k] = unorm8(p, 8)
         tb[k] = unorm8(p, 16)

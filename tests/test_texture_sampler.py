@@ -142,3 +142,47 @@ def test_packed_path_is_for_rgba8_under_repeat_and_clamp_to_edge():
     assert not _packed_fixed(rgba8, K.REPEAT, K.CLAMP)
     assert not _packed_fixed(floats, K.REPEAT, K.REPEAT)
     assert K.packed_fixed(rgba8, K.REPEAT, K.CLAMP_TO_EDGE) and not K.packed_fixed(floats, K.REPEAT, K.REPEAT)
+
+
+# Not cached: a cached test function would keep the block code it was compiled with after an edit of
+# kernels/texture.py (Numba checks a cached function against its own file only).
+@njit(error_model="numpy")
+def _blocks_both(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t, out):
+    """Per 8x8 block (rows of ``s``, ``t``; ``lam`` one per quad): the block sampler's texels, then the
+    per-pixel packed sampler's, as packed RGBA8."""
+    tr = np.empty(64, np.float32)
+    tg = np.empty(64, np.float32)
+    tb = np.empty(64, np.float32)
+    ta = np.empty(64, np.float32)
+    for n in range(s.shape[0]):
+        K.sample_block_split(texels, levels, params, s[n], t[n], lam[n], tr, tg, tb, ta, min_filter, mag_filter,
+                             wrap_s, wrap_t)
+        for k in range(64):
+            out[n, k, 0] = (np.uint32(tr[k] * 255.0 + 0.5) | (np.uint32(tg[k] * 255.0 + 0.5) << 8)
+                            | (np.uint32(tb[k] * 255.0 + 0.5) << 16) | (np.uint32(ta[k] * 255.0 + 0.5) << 24))
+            out[n, k, 1] = K.sample_packed_on(texels, levels, params, s[n, k], t[n, k], lam[n, K.quad_of(k)],
+                                              min_filter, mag_filter, wrap_s, wrap_t, K.EITHER)
+
+
+@pytest.mark.parametrize("min_filter", ["nearest_mipmap_linear", "linear_mipmap_linear", "linear_mipmap_nearest",
+                                        "nearest", "linear"])
+def test_block_shortcuts_give_the_per_pixel_samples(min_filter):
+    """The block sampler's shortcuts (one level lookup for a block, the second level skipped where no quad
+    blends, one filter for a block on one side of the switch-over) change no texel: on noise, for blocks
+    whose quads share a whole-number lambda (weight 0), a fractional one (every quad blends), a mix of
+    both on one level pair, lambdas on either side of the switch-over and random ones."""
+    tex = _noise_texture(32, wrap_s="repeat", wrap_t="repeat", min_filter=min_filter, mag_filter="linear")
+    p = tex.packed()
+    rng = np.random.default_rng(7)
+    lams = [np.full(16, v) for v in (0.0, 1.0, 2.0, 3.0, 1.25, 2.5, 0.75, -0.5)]
+    lams.append(np.where(np.arange(16) % 3 == 0, 1.5, 1.0))  # levels 1 and 2 throughout, some quads blend
+    lams.append(np.where(np.arange(16) % 2 == 0, 1.0, 1.0 + 1e-4))  # weights trunc(256 f) = 0 throughout
+    lams.append(np.where(np.arange(16) < 8, -0.25, 0.25))  # both sides of the switch-over
+    lams += [rng.uniform(-1.0, 5.0, 16) for _ in range(4)]
+    lam = np.repeat(np.array(lams, f32), 20, axis=0)
+    n = lam.shape[0]
+    s = rng.uniform(-1.5, 2.5, (n, 64)).astype(f32)
+    t = rng.uniform(-1.5, 2.5, (n, 64)).astype(f32)
+    out = np.empty((n, 64, 2), np.uint32)
+    _blocks_both(p.texels, p.levels, p.params, s, t, lam, p.min_filter, p.mag_filter, p.wrap_s, p.wrap_t, out)
+    np.testing.assert_array_equal(out[..., 0], out[..., 1])
