@@ -20,7 +20,7 @@ Packed arrays (float64):
 import numpy as np
 from numba import njit
 
-from .mathfn import pow_nonneg
+from .mathfn import WHOLE_POWER_MAX, pow_nonneg, pow_whole
 
 L_POS, L_AMB, L_DIF, L_SPE, L_SDIR, L_SEXP, L_SCOS, L_ATT = 0, 4, 7, 10, 13, 16, 17, 18
 LIGHT_WIDTH = 21
@@ -61,6 +61,46 @@ def _mat(material, side, base, c, cm, bit, col, k):
 
 
 @njit(forceinline=True, error_model="numpy")
+def _specular_power(x, shininess, whole, m):
+    """``x ** shininess`` (x >= 0): by squaring when the exponent is a whole number ``m``, else exp2/log2.
+
+    ``whole`` is the same for every point, so the point loop is compiled
+    twice (see ``_directional``) rather than selecting between the two.
+    """
+    return pow_whole(x, m) if whole else pow_nonneg(x, shininess)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, shininess, whole, m, out):
+    """Light ``i``, directional and seen by a viewer at infinity, without a spot cone, on points 0..n-1.
+
+    Its direction and half vector are the same for every point; the point
+    loop reads only the normals.  The same arithmetic as the general loop of
+    ``shade_points`` (attenuation 1, eye vector (0, 0, 1)), so the result is
+    the same to the bit but for the specular power by squaring.
+    """
+    hx = dx + 0.0
+    hy = dy + 0.0
+    hz = dz + 1.0
+    hn = np.sqrt(hx * hx + hy * hy + hz * hz)
+    for k in range(n):
+        nx = sign * pts[P_NX * POINTS + k]
+        ny = sign * pts[P_NY * POINTS + k]
+        nz = sign * pts[P_NZ * POINTS + k]
+        ndotl = nx * dx + ny * dy + nz * dz
+        diffuse = max(ndotl, 0.0)
+        ndoth = max((nx * hx + ny * hy + nz * hz) / hn, 0.0) if hn > 0.0 else 0.0
+        power = _specular_power(ndoth, shininess, whole, m)
+        spec = power if (ndotl > 0.0) & (hn > 0.0) else 0.0
+        for c in range(3):
+            out[c * POINTS + k] += (
+                _mat(material, side, M_AMB, c, cm, CM_AMBIENT, col, k) * lights[i, L_AMB + c]
+                + diffuse * _mat(material, side, M_DIF, c, cm, CM_DIFFUSE, col, k) * lights[i, L_DIF + c])
+            out[(4 + c) * POINTS + k] += (spec * _mat(material, side, M_SPE, c, cm, CM_SPECULAR, col, k)
+                                          * lights[i, L_SPE + c])
+
+
+@njit(forceinline=True, error_model="numpy")
 def shade_points(n, pts, col, side, lights, material, model, cm, out):
     """Light points 0..n-1 (n <= POINTS) of the plane buffers ``pts`` and ``col`` into ``out``.
 
@@ -72,11 +112,16 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
 
     The loops run over the points inside a loop over the lights, without
     branches on the points (a light a spot cone excludes gets a factor 0),
-    so that LLVM vectorises them; ``pow_nonneg`` stands in for ``**``.
+    so that LLVM vectorises them; ``pow_nonneg`` and ``pow_whole`` stand in
+    for ``**``.  A directional light under a viewer at infinity with no spot
+    cone (the common case) takes a loop of its own (``_directional``),
+    which reads neither positions nor any per-point direction.
     """
     sign = -1.0 if side == 1 else 1.0
     local = model[MODEL_LOCAL_VIEWER] != 0.0
     shininess = material[side, M_SHI]
+    whole = shininess >= 0.0 and shininess <= WHOLE_POWER_MAX and shininess == np.floor(shininess)
+    m = np.int64(shininess) if whole else np.int64(0)
     for k in range(n):
         for c in range(3):
             out[c * POINTS + k] = (_mat(material, side, M_EMI, c, cm, CM_EMISSION, col, k)
@@ -95,14 +140,20 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
             dx /= norm
             dy /= norm
             dz /= norm
+        cos_cut = lights[i, L_SCOS]
+        spot = cos_cut > NO_SPOT
+        if not positional and not local and not spot:
+            if whole:
+                _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, shininess, True, m, out)
+            else:
+                _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, shininess, False, m, out)
+            continue
         lx = lights[i, L_POS + 0] / lw if positional else 0.0
         ly = lights[i, L_POS + 1] / lw if positional else 0.0
         lz = lights[i, L_POS + 2] / lw if positional else 0.0
         k0 = lights[i, L_ATT]
         k1 = lights[i, L_ATT + 1]
         k2 = lights[i, L_ATT + 2]
-        cos_cut = lights[i, L_SCOS]
-        spot = cos_cut > NO_SPOT
         sx = lights[i, L_SDIR]
         sy = lights[i, L_SDIR + 1]
         sz = lights[i, L_SDIR + 2]
@@ -132,7 +183,8 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
             if spot:
                 # The direction from the light to the point against the spot axis.
                 c = -(vx * sx + vy * sy + vz * sz)
-                att = att * pow_nonneg(max(c, 0.0), s_exp) if c >= cos_cut else 0.0
+                cone = pow_nonneg(max(c, 0.0), s_exp)
+                att = att * cone if c >= cos_cut else 0.0
             ex = 0.0
             ey = 0.0
             ez = 1.0
@@ -149,7 +201,8 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
             hz = vz + ez
             hn = np.sqrt(hx * hx + hy * hy + hz * hz)
             ndoth = max((nx * hx + ny * hy + nz * hz) / hn, 0.0) if hn > 0.0 else 0.0
-            spec = pow_nonneg(ndoth, shininess) if (ndotl > 0.0) & (hn > 0.0) else 0.0
+            power = _specular_power(ndoth, shininess, False, m)
+            spec = power if (ndotl > 0.0) & (hn > 0.0) else 0.0
             for c in range(3):
                 out[c * POINTS + k] += att * (
                     _mat(material, side, M_AMB, c, cm, CM_AMBIENT, col, k) * lights[i, L_AMB + c]

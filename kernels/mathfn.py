@@ -95,8 +95,32 @@ def exp2(t):
 def pow_nonneg(x, y):
     """x ** y for x >= 0 and y >= 0, with 0 ** 0 = 1 (as pow and GL have it).
 
-    x below the smallest normal float64 is taken as 0, x above 1e308 as 1e308.
+    x below the smallest normal float64 is taken as 0, x above 1e308 as
+    1e308.  Both results are computed and one is selected: a branch here
+    kept the loops that call it from vectorising (points were lit one at a
+    time, about 14 ns each for the power alone).
     """
-    if x >= _MIN_NORMAL:
-        return exp2(y * log2_normal(min(x, 1e308)))
-    return 1.0 if y == 0.0 else 0.0
+    power = exp2(y * log2_normal(min(max(x, _MIN_NORMAL), 1e308)))
+    small = 1.0 if y == 0.0 else 0.0
+    return power if x >= _MIN_NORMAL else small
+
+
+# The largest whole exponent ``pow_whole`` takes: GL's shininess and spot exponent are at most 128.
+WHOLE_POWER_MAX = 128.0
+
+
+@njit(**_PIECE)
+def pow_whole(x, m):
+    """x ** m for a whole number m in [0, 128] (``WHOLE_POWER_MAX``), by squaring: eight steps.
+
+    Within a few units in the last place of ``pow`` (each step rounds once),
+    about a third of the work of ``pow_nonneg``'s polynomials; 0 ** 0 = 1.
+    The bits of m are the same for every point of a loop, so the selects
+    vectorise.
+    """
+    result = 1.0
+    square = x
+    for bit in range(8):
+        result = result * square if (m >> bit) & 1 else result
+        square = square * square
+    return result

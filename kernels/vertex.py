@@ -20,8 +20,8 @@ as Mesa drops them.
 import numpy as np
 from numba import njit, prange
 
-from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
-                       POINTS, shade_points)
+from .lighting import (COLOR_BUFFER, COLOR_PLANES, L_POS, MODEL_LOCAL_VIEWER, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX,
+                       P_PY, P_PZ, POINT_BUFFER, POINTS, shade_points)
 from .setup import snap_to_fixed
 from .stack import stack_empty
 
@@ -214,36 +214,74 @@ def _eye_position(pos_object, i, m):
 
 
 @njit(forceinline=True, error_model="numpy")
-def _light_chunk(start, stop, pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
-                 lights, material, model, cm, sides, separate, out, pts, col, lit):
-    """Vertices start..stop-1 (at most POINTS) lit together: gathered into plane buffers, shaded, clamped."""
-    n = stop - start
-    for k in range(n):
-        i = start + k
-        px, py, pz = _eye_position(pos_object, i, eye_from_object)
-        nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
-        pts[P_NX * POINTS + k] = nx
-        pts[P_NY * POINTS + k] = ny
-        pts[P_NZ * POINTS + k] = nz
-        pts[P_PX * POINTS + k] = px
-        pts[P_PY * POINTS + k] = py
-        pts[P_PZ * POINTS + k] = pz
-        for c in range(COLOR_PLANES):
-            col[c * POINTS + k] = colors[i, c]
-    width = 7 if separate else 4
-    for side in range(sides):
-        shade_points(n, pts, col, side, lights, material, model, cm[side], lit)
-        base = side * width
+def _light_chunk(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
+                 lights, material, model, cm, sides, separate, flags, out, pts, col, lit):
+    """One chunk of at most POINTS vertices lit together: gathered into plane buffers, shaded, clamped.
+
+    Every array is this chunk's slice (indices from 0, so no wraparound
+    code on the accesses).  Only what varies is gathered (``flags``): eye
+    positions when a light is positional or the viewer local, normals and
+    colours when they are per vertex (colours only when colour material
+    reads them); ``_light_chunks`` filled the planes of the others once.
+    """
+    n = out.shape[0]
+    if flags & _NEED_POSITIONS:
         for k in range(n):
-            i = start + k
-            if separate:
+            px, py, pz = _eye_position(pos_object, k, eye_from_object)
+            pts[P_PX * POINTS + k] = px
+            pts[P_PY * POINTS + k] = py
+            pts[P_PZ * POINTS + k] = pz
+    if flags & _VARYING_NORMALS:
+        for k in range(n):
+            nx, ny, nz = _eye_normal(normals, k, normal_matrix, normal_mode, rescale)
+            pts[P_NX * POINTS + k] = nx
+            pts[P_NY * POINTS + k] = ny
+            pts[P_NZ * POINTS + k] = nz
+    if flags & _VARYING_COLORS:
+        for k in range(n):
+            for c in range(COLOR_PLANES):
+                col[c * POINTS + k] = colors[k, c]
+    for side in range(sides):
+        if n == POINTS:
+            shade_points(POINTS, pts, col, side, lights, material, model, cm[side], lit)
+        else:
+            shade_points(n, pts, col, side, lights, material, model, cm[side], lit)
+        base = side * (7 if separate else 4)
+        if separate:
+            for k in range(n):
                 for c in range(7):
-                    out[i, base + c] = min(max(lit[c * POINTS + k], 0.0), 1.0)
-            else:
+                    out[k, base + c] = min(max(lit[c * POINTS + k], 0.0), 1.0)
+        else:
+            for k in range(n):
                 for c in range(3):
                     # Without separate specular GL adds it before clamping.
-                    out[i, base + c] = min(max(lit[c * POINTS + k] + lit[(4 + c) * POINTS + k], 0.0), 1.0)
-                out[i, base + 3] = min(max(lit[3 * POINTS + k], 0.0), 1.0)
+                    out[k, base + c] = min(max(lit[c * POINTS + k] + lit[(4 + c) * POINTS + k], 0.0), 1.0)
+                out[k, base + 3] = min(max(lit[3 * POINTS + k], 0.0), 1.0)
+
+
+# What _light_chunk gathers per vertex (the rest is the same for every vertex of the batch).
+_NEED_POSITIONS, _VARYING_NORMALS, _VARYING_COLORS = 1, 2, 4
+
+
+@njit(forceinline=True, error_model="numpy")
+def _fill_constant_planes(normals, colors, normal_matrix, normal_mode, rescale, flags, pts, col):
+    """The planes ``_light_chunk`` does not gather: zero positions, the one normal, the one colour."""
+    if not flags & _NEED_POSITIONS:
+        for k in range(POINTS):
+            pts[P_PX * POINTS + k] = 0.0
+            pts[P_PY * POINTS + k] = 0.0
+            pts[P_PZ * POINTS + k] = 0.0
+    if not flags & _VARYING_NORMALS:
+        nx, ny, nz = _eye_normal(normals, 0, normal_matrix, normal_mode, rescale)
+        for k in range(POINTS):
+            pts[P_NX * POINTS + k] = nx
+            pts[P_NY * POINTS + k] = ny
+            pts[P_NZ * POINTS + k] = nz
+    if not flags & _VARYING_COLORS:
+        for c in range(COLOR_PLANES):
+            v = colors[0, c]
+            for k in range(POINTS):
+                col[c * POINTS + k] = v
 
 
 _GROUPS = 64  # prange iterations: each body call costs far more than a chunk of 64 vertices
@@ -251,16 +289,37 @@ _GROUPS = 64  # prange iterations: each body call costs far more than a chunk of
 
 @njit(error_model="numpy")
 def _light_chunks(first, last, pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
-                  lights, material, model, cm, sides, separate, out):
+                  lights, material, model, cm, sides, separate, flags, out):
     """Chunks first..last-1 of POINTS vertices, with their buffers on this function's stack."""
     pts = stack_empty(POINT_BUFFER, np.float64)
     col = stack_empty(COLOR_BUFFER, np.float64)
     lit = stack_empty(OUT_BUFFER, np.float64)
-    n = pos_object.shape[0]
+    _fill_constant_planes(normals, colors, normal_matrix, normal_mode, rescale, flags, pts, col)
+    n = out.shape[0]
     for c in range(first, last):
-        _light_chunk(c * POINTS, min(n, (c + 1) * POINTS), pos_object, normals, colors, eye_from_object,
-                     normal_matrix, normal_mode, rescale, lights, material, model, cm, sides, separate, out,
-                     pts, col, lit)
+        lo = c * POINTS
+        hi = min(n, lo + POINTS)
+        # Slices of the constant arrays would be empty: they are not read (flags).
+        nrm = normals[lo:hi] if flags & _VARYING_NORMALS else normals
+        cols = colors[lo:hi] if flags & _VARYING_COLORS else colors
+        _light_chunk(pos_object[lo:hi], nrm, cols, eye_from_object, normal_matrix, normal_mode, rescale,
+                     lights, material, model, cm, sides, separate, flags, out[lo:hi], pts, col, lit)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _light_flags(n, normals, colors, lights, model, cm):
+    """Which per-vertex inputs the lighting reads (see ``_light_chunk``)."""
+    flags = 0
+    if model[MODEL_LOCAL_VIEWER] != 0.0:
+        flags |= _NEED_POSITIONS
+    for i in range(lights.shape[0]):
+        if lights[i, L_POS + 3] != 0.0:
+            flags |= _NEED_POSITIONS
+    if normals.shape[0] == n and n > 1:
+        flags |= _VARYING_NORMALS
+    if colors.shape[0] == n and n > 1 and (cm[0] | cm[1]) != 0:
+        flags |= _VARYING_COLORS
+    return flags
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -268,18 +327,24 @@ def light(pos_object, normals, colors, eye_from_object, normal_matrix, normal_mo
           lights, material, model, cm, two_side, separate, out):
     """Per-vertex lighting (Gouraud, flat): colours clamped to [0, 1] as GL does per vertex.
 
-    ``out`` (N, K): per lit side, rgba (plus specular rgb when ``separate``);
-    the back side follows the front when ``two_side``.  ``cm`` (2,) holds the
-    colour-material masks of front and back.  Vertices are lit POINTS at a
-    time (``kernels.lighting.shade_points``).
+    ``normals`` (N, 3) or (1, 3) for one normal of every vertex, ``colors``
+    (N, 4) or (1, 4) likewise (any float type: float32 as the pipeline has
+    them).  ``out`` (N, K) float32: per lit side, rgba (plus specular rgb
+    when ``separate``); the back side follows the front when ``two_side``.
+    ``cm`` (2,) holds the colour-material masks of front and back.  Vertices
+    are lit POINTS at a time (``kernels.lighting.shade_points``); positions
+    are read only when a light is positional or the viewer local.
     """
     n = pos_object.shape[0]
+    if n == 0:
+        return
     sides = 2 if two_side else 1
+    flags = _light_flags(n, normals, colors, lights, model, cm)
     chunks = (n + POINTS - 1) // POINTS
     for g in prange(_GROUPS):
         _light_chunks(chunks * g // _GROUPS, chunks * (g + 1) // _GROUPS, pos_object, normals, colors,
                       eye_from_object, normal_matrix, normal_mode, rescale, lights, material, model, cm, sides,
-                      separate, out)
+                      separate, flags, out)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -289,10 +354,14 @@ def phong_attributes(pos_object, normals, colors, eye_from_object, normal_matrix
 
     The length lets the pixel stage keep a non-unit normal's length where GL
     would (normals "as given" or rescaled) while it renormalises the direction.
+    ``normals`` and ``colors`` are (N, k) or one (1, k) row for every vertex.
     """
-    for i in prange(pos_object.shape[0]):
+    n = pos_object.shape[0]
+    ns = 1 if normals.shape[0] == n else 0
+    cs = 1 if colors.shape[0] == n else 0
+    for i in prange(n):
         px, py, pz = _eye_position(pos_object, i, eye_from_object)
-        nx, ny, nz = _eye_normal(normals, i, normal_matrix, normal_mode, rescale)
+        nx, ny, nz = _eye_normal(normals, i * ns, normal_matrix, normal_mode, rescale)
         out[i, 0] = nx
         out[i, 1] = ny
         out[i, 2] = nz
@@ -302,4 +371,4 @@ def phong_attributes(pos_object, normals, colors, eye_from_object, normal_matrix
         out[i, 6] = np.sqrt(nx * nx + ny * ny + nz * nz)
         if with_color:
             for k in range(4):
-                out[i, 7 + k] = colors[i, k]
+                out[i, 7 + k] = colors[i * cs, k]

@@ -205,9 +205,11 @@ class Shading(NamedTuple):
 _NO_LIGHTS = (np.zeros((0, 21)), np.zeros((2, 17)), np.zeros(5), np.zeros(2, dtype=np.int64))
 
 
-def _normals(normals, n: int, state: DrawState) -> np.ndarray:
+def _normals(normals, n: int, state: DrawState, one_row: bool = False) -> np.ndarray:
+    """(N, 3) float64 normals; with ``one_row``, ``state.normal`` stays one (1, 3) row (the kernels take it so)."""
     if normals is None:
-        return np.ascontiguousarray(np.broadcast_to(np.asarray(state.normal, dtype=np.float64), (n, 3)))
+        one = np.asarray(state.normal, dtype=np.float64).reshape(1, 3)
+        return one if one_row else np.ascontiguousarray(np.broadcast_to(one, (n, 3)))
     nrm = np.asarray(normals, dtype=np.float64)
     if nrm.shape != (n, 3):
         raise ValueError(f"normals must have shape ({n}, 3), got {nrm.shape}")
@@ -215,26 +217,33 @@ def _normals(normals, n: int, state: DrawState) -> np.ndarray:
 
 
 def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
-    """Colours lit per vertex (Gouraud, flat), or the inputs of per-pixel lighting (Phong)."""
+    """Colours lit per vertex (Gouraud, flat), or the inputs of per-pixel lighting (Phong).
+
+    ``cols`` (N, 4) float32 per vertex or one (1, 4) row for all (``_colors``);
+    a constant colour or normal goes to the kernels as one row, not as an
+    array of N copies.
+    """
     lit = state.lighting
+    n = len(pos)
+    if cols.shape != (n, 4) and cols.shape != (1, 4):
+        raise ValueError(f"colors must have shape ({n}, 4) or (1, 4), got {cols.shape}")
     if lit is None:
         # GL clamps colours to [0, 1] after lighting, here with none, before rasterization.
-        return Shading(np.clip(cols, 0.0, 1.0), 4, False, False, *_NO_LIGHTS)
-    n = len(pos)
-    nrm = _normals(normals, n, state)
+        return Shading(np.clip(np.broadcast_to(cols, (n, 4)), 0.0, 1.0), 4, False, False, *_NO_LIGHTS)
+    nrm = _normals(normals, n, state, one_row=True)
+    cols = np.ascontiguousarray(cols, dtype=np.float32)
     mv = np.ascontiguousarray(state.eye_from_object, dtype=np.float64)
     nm, mode, rescale = lowering.normal_transform(mv, lit.normals)
     lights, material = lowering.pack_lights(lit), lowering.pack_material(lit)
     model, cm = lowering.pack_model(lit), lowering.color_material_masks(lit)
-    cols64 = cols.astype(np.float64)
     if lit.per_pixel:
         width = 11 if lit.color_material is not None else 7
         attrs = workspace.get("attrs", (n, width), np.float32)
-        vertex.phong_attributes(pos, nrm, cols64, mv, nm, mode, rescale, lit.color_material is not None, attrs)
+        vertex.phong_attributes(pos, nrm, cols, mv, nm, mode, rescale, lit.color_material is not None, attrs)
         return Shading(attrs, width, False, False, lights, material, model, cm)
     width = 7 if lit.separate_specular else 4
     attrs = workspace.get("attrs", (n, width * (2 if lit.two_side else 1)), np.float32)
-    vertex.light(pos, nrm, cols64, mv, nm, mode, rescale, lights, material, model, cm,
+    vertex.light(pos, nrm, cols, mv, nm, mode, rescale, lights, material, model, cm,
                  lit.two_side, lit.separate_specular, attrs)
     return Shading(attrs, width, lit.two_side, lit.separate_specular, lights, material, model, cm)
 
@@ -290,10 +299,13 @@ def _check_indices(tris, n: int) -> None:
 
 
 def _colors(colors, n: int, state: DrawState):
-    """Vertex colours as given (unclamped: colour material takes them so; see vertex_shading)."""
+    """Vertex colours as given (unclamped: colour material takes them so; see vertex_shading).
+
+    (N, 4) float32, or for ``state.color`` one (1, 4) row: the vertex stage
+    takes a constant colour as it is instead of N copies of it.
+    """
     if colors is None:
-        c = np.asarray(state.color, dtype=np.float32)
-        return np.ascontiguousarray(np.broadcast_to(c, (n, 4))), False
+        return np.asarray(state.color, dtype=np.float32).reshape(1, 4), False
     c = np.asarray(colors, dtype=np.float32)
     if c.shape != (n, 4):
         raise ValueError(f"colors must have shape ({n}, 4), got {c.shape}")

@@ -1,11 +1,11 @@
-"""Small kernel pieces checked on their own: the vectorisable pow and stack buffers."""
+"""Small kernel pieces checked on their own: the vectorisable powers and stack buffers."""
 
 import numpy as np
 import pytest
 from numba import njit
 from numba.core.errors import TypingError
 
-from kernels.mathfn import exp2, log2_normal, pow_nonneg
+from kernels.mathfn import WHOLE_POWER_MAX, exp2, log2_normal, pow_nonneg, pow_whole
 from kernels.stack import stack_empty
 
 
@@ -48,6 +48,28 @@ def test_pow_matches_libm_where_lighting_uses_it():
 ])
 def test_pow_special_values(x, y, want):
     assert _pow([x], y)[0] == pytest.approx(want, rel=1e-14, abs=0.0)
+
+
+@njit
+def _pow_whole_all(x, m, out):
+    for i in range(x.size):
+        out[i] = pow_whole(x[i], m[i])
+
+
+def test_pow_whole_matches_libm_for_every_whole_exponent():
+    rng = np.random.default_rng(11)
+    m = np.repeat(np.arange(int(WHOLE_POWER_MAX) + 1), 200)
+    # Cosines in [0, 1], a little above 1 (normals longer than 1), exact 0 and 1.
+    x = np.concatenate([rng.random(len(m) - 400), 1.0 + 0.5 * rng.random(200), np.zeros(100), np.ones(100)])
+    got = np.empty_like(x)
+    _pow_whole_all(x, m.astype(np.int64), got)
+    want = x ** m.astype(np.float64)
+    normal = want > 1e-290
+    assert np.max(np.abs(got[normal] - want[normal]) / want[normal]) < 1e-14
+    assert np.all(got[~normal] < 1e-280)
+    few = np.empty(4)
+    _pow_whole_all(np.array([0.0, 0.0, 0.5, 2.0]), np.array([0, 3, 0, 10]), few)
+    assert few.tolist() == [1.0, 0.0, 1.0, 1024.0]  # 0 ** 0 = 1, as pow_nonneg and GL have it
 
 
 @njit

@@ -354,11 +354,11 @@ def mesa_image(spec: dict, size: int = SIZE, driver: str = "llvmpipe") -> np.nda
     return mesa.render(S.lit_mesh, size, size, driver=driver, args=(spec,)).color
 
 
-def vertex_colors(spec: dict) -> np.ndarray:
+def vertex_colors(spec: dict, state=None) -> np.ndarray:
     """raster's per-vertex lit colours (the vertex stage's output: rgba [+ specular rgb] per side)."""
     from raster import pipeline
 
-    state = S.draw_state(spec, SIZE, SIZE)
+    state = S.draw_state(spec, SIZE, SIZE) if state is None else state
     positions, normals, colors, _ = spec["mesh"]
     pos = np.concatenate([positions, np.ones((len(positions), 1))], 1).astype(np.float64)
     cols, _ = pipeline._colors(colors, len(pos), state)  # as draw passes them: unclamped
@@ -413,9 +413,9 @@ def gl_lighting(p_eye, n_eye, color, lights, material, model_ambient, local_view
     return np.concatenate([primary, m["diffuse"][:, 3:4]], 1), secondary
 
 
-def reference_vertex_colors(spec: dict, side: int) -> np.ndarray:
+def reference_vertex_colors(spec: dict, side: int, state=None) -> np.ndarray:
     """GL's clamped per-vertex colour of one side (0 front, 1 back), single-colour mode."""
-    state = S.draw_state(spec, SIZE, SIZE)
+    state = S.draw_state(spec, SIZE, SIZE) if state is None else state
     lit = state.lighting
     positions, normals, colors, _ = spec["mesh"]
     mv = state.eye_from_object
@@ -514,19 +514,62 @@ def test_scale_brightens_and_darkens_unnormalized_normals():
                          name="lighting_rescale_vs_normalize")
 
 
-def test_vertex_colors_follow_the_gl_equations():
-    """raster's vertex stage against the NumPy transcription of GL's equations, for every Gouraud case."""
+def _vertex_cases_follow_the_gl_equations(adjust=lambda state: state) -> int:
+    """Every Gouraud case's vertex colours (its DrawState through ``adjust``) against ``gl_lighting``."""
     checked = 0
     for name, (spec, _) in CASES.items():
         positions, normals, colors, _ = spec["mesh"]
         if normals is None or spec.get("separate_specular") or spec.get("shade") == "flat":
             continue
-        got = vertex_colors(spec)
+        state = adjust(S.draw_state(spec, SIZE, SIZE))
+        got = vertex_colors(spec, state)
         for side in (0, 1) if spec.get("two_side") else (0,):
-            want = reference_vertex_colors(spec, side)
+            want = reference_vertex_colors(spec, side, state)
             np.testing.assert_allclose(got[:, 4 * side:4 * side + 4], want, atol=2e-6, err_msg=f"{name}, side {side}")
         checked += 1
-    assert checked > 40
+    return checked
+
+
+def test_vertex_colors_follow_the_gl_equations():
+    """raster's vertex stage against the NumPy transcription of GL's equations, for every Gouraud case."""
+    assert _vertex_cases_follow_the_gl_equations() > 40
+
+
+def test_vertex_colors_with_fractional_shininess_follow_the_gl_equations():
+    """A shininess that is not a whole number takes exp2/log2, whole ones are raised by squaring: both are GL's."""
+    from dataclasses import replace
+
+    def fractional(state):
+        lit = state.lighting
+        shine = lambda m: replace(m, shininess=0.37 + 0.93 * m.shininess)  # noqa: E731
+        state.lighting = replace(lit, front=shine(lit.front), back=shine(lit.back))
+        return state
+
+    assert _vertex_cases_follow_the_gl_equations(fractional) > 40
+
+
+def test_one_normal_and_one_colour_light_like_a_copy_per_vertex():
+    """The vertex stage takes a constant normal and colour as one row: the same outputs as N copies of them."""
+    from raster import pipeline
+
+    normal, color = (0.3, -0.5, 0.81), np.array([[0.9, 0.4, 0.2, 0.7]], dtype=np.float32)
+    checked = set()
+    for name, (spec, _) in CASES.items():
+        positions = spec["mesh"][0]
+        pos = np.concatenate([positions, np.ones((len(positions), 1))], 1).astype(np.float64)
+        for per_pixel in (False, True):
+            state = S.draw_state(spec, SIZE, SIZE, per_pixel=per_pixel)
+            state.normal = normal
+            one = pipeline.vertex_shading(state, pos, color, None).attrs.copy()
+            copies = pipeline.vertex_shading(state, pos, np.repeat(color, len(pos), axis=0),
+                                             np.tile(np.asarray(normal), (len(pos), 1))).attrs
+            np.testing.assert_array_equal(one, copies, err_msg=f"{name}, per_pixel={per_pixel}")
+            lit = state.lighting
+            checked |= {k for k, on in [("two_side", lit.two_side), ("separate", lit.separate_specular),
+                                        ("local", lit.local_viewer), ("cm", lit.color_material is not None),
+                                        ("positional", any(li.position[3] != 0.0 for li in lit.lights)),
+                                        ("spot", any(li.spot_cutoff != 180.0 for li in lit.lights))] if on}
+    assert checked == {"two_side", "separate", "local", "cm", "positional", "spot"}
 
 
 # -- where Mesa is no reference ------------------------------------------------
