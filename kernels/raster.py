@@ -523,13 +523,21 @@ _multisample_stage = _only_if(K.SAMPLES_MASK, multisample_triangle)
 @njit(cache=True, parallel=True, error_model="numpy")
 def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area, verts,
                  flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
-                 tex_col, texels, levels, tparams, env_color, tex_alpha, color, depth):
+                 tex_col, texels, levels, tparams, env_color, tex_alpha, clear_bits, clear_color, clear_depth,
+                 color, depth):
     for n_tile in prange(tiles.shape[0]):
         tile = tiles[n_tile]
         ty = tile // tiles_x
         tx = tile - ty * tiles_x
         ctile = color[ty, tx]
         dtile = depth[ty, tx]
+        # A pending clear (raster.framebuffer.take_clear), applied while the tile is in cache.
+        if clear_bits & 1:
+            ctile[:] = clear_color
+        if clear_bits & 2:
+            dtile[:] = clear_depth
+        if tile_start[tile] == tile_start[tile + 1]:
+            continue
         ox = tx * TILE
         oy = ty * TILE
         # Per-thread scratch, allocated once per tile, never per block.
@@ -676,11 +684,12 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
 @njit(cache=True)
 def _entry(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area, verts,
            flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
-           tex_col, texels, levels, tparams, env_color, tex_alpha, color, depth):
+           tex_col, texels, levels, tparams, env_color, tex_alpha, clear_bits, clear_color, clear_depth, color, depth):
     """Hands ``key`` on as a literal, so each key is its own variant, cached on disk."""
     raster_tiles(literally(key), tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zplane, inv_area,
                  verts, flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
-                 tex_col, texels, levels, tparams, env_color, tex_alpha, color, depth)
+                 tex_col, texels, levels, tparams, env_color, tex_alpha, clear_bits, clear_color, clear_depth,
+                 color, depth)
 
 
 _variants = {}

@@ -54,8 +54,44 @@ class Framebuffer:
         self.tiles_x = -(-self.width // TILE)
         self.tiles_y = -(-self.height // TILE)
         shape = (self.tiles_y, self.tiles_x, self.samples * TILE_PIXELS)
-        self.color = np.zeros(shape, dtype=np.uint32)
-        self.depth = np.ones(shape, dtype=np.float32)
+        self._color = np.zeros(shape, dtype=np.uint32)
+        self._depth = np.ones(shape, dtype=np.float32)
+        # A whole-buffer clear is kept as a value until the buffer is next used: the raster
+        # kernel then fills each tile just before it draws into it, while the tile is in cache
+        # (``take_clear``), and any other use fills the buffer first (``color``, ``depth``).
+        self._clear_color = None
+        self._clear_depth = None
+
+    @property
+    def color(self) -> np.ndarray:
+        """The tiled colour buffer (``uint32``), with any pending clear applied."""
+        if self._clear_color is not None:
+            self._color.fill(self._clear_color)
+            self._clear_color = None
+        return self._color
+
+    @property
+    def depth(self) -> np.ndarray:
+        """The tiled depth buffer (``float32``), with any pending clear applied."""
+        if self._clear_depth is not None:
+            self._depth.fill(self._clear_depth)
+            self._clear_depth = None
+        return self._depth
+
+    def take_clear(self):
+        """The pending whole-buffer clear, handed to a kernel that will apply it to every tile.
+
+        Returns ``(bits, color_value, depth_value, color, depth)``: bit 1 set
+        when colour must be filled with ``color_value`` first, bit 2 for
+        depth; then the raw buffers.  The clear is no longer pending after
+        this call, so the caller must fill every tile it names.
+        """
+        bits = (1 if self._clear_color is not None else 0) | (2 if self._clear_depth is not None else 0)
+        color_value = np.uint32(0 if self._clear_color is None else self._clear_color)
+        depth_value = np.float32(1.0 if self._clear_depth is None else self._clear_depth)
+        self._clear_color = None
+        self._clear_depth = None
+        return bits, color_value, depth_value, self._color, self._depth
 
     def clear(self, color=None, depth=None, rect=None) -> None:
         """Set colour (RGBA floats) and/or depth in ``rect`` (x, y, w, h; whole buffer if None)."""
@@ -71,13 +107,13 @@ class Framebuffer:
         if color is not None:
             value = pack_rgba8(color)
             if whole:
-                self.color.fill(value)
+                self._clear_color = value  # replaces any earlier pending clear
             else:
                 _resolve.fill_rect_u32(self.color, x0, y0, x1, y1, value)
         if depth is not None:
             d = np.float32(min(max(float(depth), 0.0), 1.0))
             if whole:
-                self.depth.fill(d)
+                self._clear_depth = d
             else:
                 _resolve.fill_rect_f32(self.depth, x0, y0, x1, y1, d)
 

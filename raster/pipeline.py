@@ -525,7 +525,10 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
         tiles = np.flatnonzero(np.diff(tile_start)).astype(np.int64)
         if len(tiles) == 0:
             continue
+        clear_bits, clear_color, clear_depth, color, depth = fb.take_clear()
+        if clear_bits:
+            tiles = np.arange(fb.tiles_x * fb.tiles_y, dtype=np.int64)  # every tile takes the clear
         run(key, tiles, tile_start, tile_tris, fb.tiles_x, s.bbox, s.edge_ab, s.edge_c, s.zplane, s.inv_area,
             s.verts, s.flat_color, s.front, vertices.pos_window, shading.attrs, shading.width, two_side,
             shading.lights, shading.material, shading.model, shading.cm, tex_col, texels, levels, tparams, env_color,
-            tex_alpha, fb.color, fb.depth)
+            tex_alpha, np.int64(clear_bits), clear_color, clear_depth, color, depth)
