@@ -16,6 +16,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit, prange
 
+import kernels  # noqa: F401  (before the first @njit: the same vector width as raster's kernels)
+
 WIDTH, HEIGHT = 1920, 1080
 
 

@@ -7,12 +7,14 @@
   kernel that tests the key at run time (``pipeline.draw(..., specialised=False)``), the one
   code-path option the project offers;
 - with the kernels compiled for a generic x86-64 CPU (``NUMBA_CPU_NAME=generic``: SSE2, no AVX or
-  FMA) and for this machine's own (AVX-512 here): vector width does not change a bit.
+  FMA), for this machine's own with LLVM's preferred 256-bit vectors (``RASTER_VECTOR_BITS=256``)
+  and with the 512-bit vectors ``kernels`` asks for on AVX-512 (the default): vector width does not
+  change a bit.
 
 The scenes (tests/determinism_scenes.py): Gouraud, lit Gouraud and Phong, textured trilinear with
 Phong lighting, a textured die, a 40k-triangle lit torus, triangles clipped by the near plane and the
-guard band.  The project has no vector-width or fast-math option of its own (no ``fastmath`` in the
-kernels, no NUMBA_CPU_* setting): Numba's NUMBA_CPU_NAME is the one knob, tested above.  Why the images are the same
+guard band.  The project has no fast-math option (no ``fastmath`` in the kernels); its one
+vector-width knob, ``RASTER_VECTOR_BITS``, and Numba's NUMBA_CPU_NAME are tested above.  Why the images are the same
 whatever the thread count: each tile is drawn by one thread, in submission order (kernels.binning),
 and every per-pixel value depends only on its triangle's setup row.
 """
@@ -64,7 +66,8 @@ def _render_in_subprocess(tmp_path, env, names=()):
     out = tmp_path / "frames.npz"
     script = str(HERE / "determinism_scenes.py")
     code = (f"import runpy, sys, numba; sys.argv = [{script!r}] + sys.argv[1:]; "
-            f"runpy.run_path({script!r}, run_name='__main__'); print(numba.get_num_threads(), numba.config.CPU_NAME)")
+            f"runpy.run_path({script!r}, run_name='__main__'); import kernels; "
+            f"print(numba.get_num_threads(), numba.config.CPU_NAME, kernels.WIDE_VECTORS)")
     done = subprocess.run([sys.executable, "-c", code, str(out), *names], env=dict(os.environ, **env),
                           capture_output=True, text=True, timeout=1800)
     assert done.returncode == 0, done.stderr[-2000:]
@@ -77,7 +80,7 @@ def _render_in_subprocess(tmp_path, env, names=()):
 @pytest.mark.parametrize("threads", [1, 2])
 def test_thread_counts(frames, threads, tmp_path):
     other, said = _render_in_subprocess(tmp_path, dict(NUMBA_NUM_THREADS=str(threads)))
-    assert said[-2] == str(threads)
+    assert said[-3] == str(threads)
     assert set(other) == set(frames)
     _assert_identical(frames, other, f"with NUMBA_NUM_THREADS={threads}")
 
@@ -90,8 +93,21 @@ def test_vector_width(frames, tmp_path):
     names = ["lit_gouraud", "textured_die"]
     other, said = _render_in_subprocess(tmp_path, dict(NUMBA_CPU_NAME="generic", NUMBA_CACHE_DIR=str(tmp_path)),
                                         names)
-    assert said[-1] == "generic"
+    assert said[-2] == "generic" and said[-1] == "False"
     _assert_identical({k: frames[k] for k in names}, other, "between generic and native CPU code")
+
+
+@pytest.mark.slow
+def test_256_bit_vectors(frames, tmp_path):
+    """``RASTER_VECTOR_BITS=256`` (LLVM's own preference on AVX-512) gives the bits of the 512-bit
+    vectors this process uses: every scene, so every kernel family is compared."""
+    import kernels
+
+    if not kernels.WIDE_VECTORS:
+        pytest.skip("this process has no 512-bit vectors to compare with (no AVX-512, or a NUMBA_CPU_* setting)")
+    other, said = _render_in_subprocess(tmp_path, dict(RASTER_VECTOR_BITS="256"))
+    assert said[-1] == "False"
+    _assert_identical(frames, other, "between 256-bit and 512-bit vectors")
 
 
 def _lit_torus_state(per_pixel):
