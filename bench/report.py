@@ -203,11 +203,15 @@ def machine(load_before=None) -> list[str]:
         load = (f"load average {load_before[0]:.2f} at the start, {load_after[0]:.2f} at the end "
                 f"(on {os.cpu_count()} logical CPUs; other work on the machine makes figures noisy)")
     knobs = ", ".join(f"{k}={os.environ[k]}" for k in ("OMP_WAIT_POLICY", "NUMBA_THREADING_LAYER",
-                                                       "NUMBA_CPU_FEATURES", "NUMBA_CACHE_DIR") if k in os.environ)
+                                                       "NUMBA_CPU_FEATURES", "NUMBA_CPU_NAME", "NUMBA_CACHE_DIR",
+                                                       "RASTER_VECTOR_BITS") if k in os.environ)
+    import kernels
+
+    vectors = "512-bit vectors" if kernels.WIDE_VECTORS else "LLVM's default vector width"
     return [
         f"- CPU: {_cpu_model()}, {os.cpu_count()} logical CPUs ({affinity} usable), {_memory_total()} RAM",
         f"- Python {platform.python_version()}, numpy {numpy.__version__}, numba {numba_version} "
-        f"(threading layer {layer}, NUMBA_NUM_THREADS={threads}{', ' + knobs if knobs else ''})",
+        f"(threading layer {layer}, NUMBA_NUM_THREADS={threads}, {vectors}{', ' + knobs if knobs else ''})",
         f"- Mesa: {renderer}, LP_NUM_THREADS=2",
         f"- raster at git {_git()}",
         *([f"- {load}"] if load else []),

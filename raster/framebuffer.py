@@ -18,6 +18,8 @@ of 4096 (``kernels.layout``), colour and depth per sample.  Reads resolve
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from kernels.layout import BLOCK, TILE, TILE_PIXELS
@@ -36,10 +38,17 @@ def _check_size(name: str, value) -> int:
 
 
 def pack_rgba8(rgba) -> np.uint32:
-    """Pack a float RGBA colour to RGBA8 with GL's round(clamp(c) * 255)."""
-    c = np.clip(np.asarray(rgba, dtype=np.float64), 0.0, 1.0)
-    b = np.floor(c * 255.0 + 0.5).astype(np.uint32)
-    return np.uint32(b[0] | (b[1] << 8) | (b[2] << 16) | (b[3] << 24))
+    """Pack a float RGBA colour to RGBA8 with GL's round(clamp(c) * 255); NaN packs as 0.
+
+    Plain Python floats: four values, once a clear, where NumPy's calls cost
+    more than the arithmetic.
+    """
+    packed = 0
+    for k, c in enumerate(rgba):
+        c = float(c)
+        c = min(max(c, 0.0), 1.0) if c == c else 0.0
+        packed |= int(math.floor(c * 255.0 + 0.5)) << (8 * k)
+    return np.uint32(packed)
 
 
 class Framebuffer:

@@ -22,6 +22,7 @@ ranges again because nothing may reach a kernel unchecked.
 
 from __future__ import annotations
 
+import math
 import threading
 from contextlib import contextmanager
 from typing import NamedTuple
@@ -96,7 +97,7 @@ class _Workspace:
 
     def get(self, name, shape, dtype):
         arr = self.arrays.get(name)
-        n = int(np.prod(shape))
+        n = math.prod(shape)  # not np.prod: a dozen calls a draw, and np.prod costs microseconds each
         if arr is None or arr.size < n or arr.dtype != dtype:
             arr = np.empty(max(n, 1024), dtype=dtype)
             self.arrays[name] = arr

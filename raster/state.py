@@ -9,6 +9,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import math
+
 import numpy as np
 
 DEPTH_FUNCS = ("never", "less", "equal", "lequal", "greater", "notequal", "gequal", "always")
@@ -159,7 +161,7 @@ class DrawState:
             m = np.asarray(getattr(self, name))
             if m.shape != (4, 4):
                 raise ValueError(f"{name} must be a (4, 4) matrix, got shape {m.shape}")
-            if not np.all(np.isfinite(m)):
+            if not np.isfinite(m).all():
                 raise ValueError(f"{name} has non-finite entries")
         if self.depth_func not in DEPTH_FUNCS:
             raise ValueError(f"depth_func must be one of {DEPTH_FUNCS}, got {self.depth_func!r}")
@@ -175,7 +177,7 @@ class DrawState:
         if self.scissor is not None and (self.scissor[2] < 0 or self.scissor[3] < 0):
             raise ValueError(f"scissor width and height must not be negative, got {self.scissor}")
         n, f = self.depth_range
-        if not (np.isfinite(n) and np.isfinite(f)):
+        if not (math.isfinite(n) and math.isfinite(f)):
             raise ValueError(f"depth_range must be finite, got {self.depth_range}")
         if self.lighting is not None:
             self.lighting.validate()
