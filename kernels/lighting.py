@@ -61,23 +61,14 @@ def _mat(material, side, base, c, cm, bit, col, k):
 
 
 @njit(forceinline=True, error_model="numpy")
-def _specular_power(x, shininess, whole, m):
-    """``x ** shininess`` (x >= 0): by squaring when the exponent is a whole number ``m``, else exp2/log2.
-
-    ``whole`` is the same for every point, so the point loop is compiled
-    twice (see ``_directional``) rather than selecting between the two.
-    """
-    return pow_whole(x, m) if whole else pow_nonneg(x, shininess)
-
-
-@njit(forceinline=True, error_model="numpy")
-def _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, shininess, whole, m, out):
+def _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, m, out):
     """Light ``i``, directional and seen by a viewer at infinity, without a spot cone, on points 0..n-1.
 
     Its direction and half vector are the same for every point; the point
     loop reads only the normals.  The same arithmetic as the general loop of
     ``shade_points`` (attenuation 1, eye vector (0, 0, 1)), so the result is
-    the same to the bit but for the specular power by squaring.
+    the same to the bit but for the specular power: the shininess is a whole
+    number ``m``, raised by squaring (a fractional one takes the general loop).
     """
     hx = dx + 0.0
     hy = dy + 0.0
@@ -90,7 +81,7 @@ def _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, s
         ndotl = nx * dx + ny * dy + nz * dz
         diffuse = max(ndotl, 0.0)
         ndoth = max((nx * hx + ny * hy + nz * hz) / hn, 0.0) if hn > 0.0 else 0.0
-        power = _specular_power(ndoth, shininess, whole, m)
+        power = pow_whole(ndoth, m)
         spec = power if (ndotl > 0.0) & (hn > 0.0) else 0.0
         for c in range(3):
             out[c * POINTS + k] += (
@@ -114,8 +105,10 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
     branches on the points (a light a spot cone excludes gets a factor 0),
     so that LLVM vectorises them; ``pow_nonneg`` and ``pow_whole`` stand in
     for ``**``.  A directional light under a viewer at infinity with no spot
-    cone (the common case) takes a loop of its own (``_directional``),
-    which reads neither positions nor any per-point direction.
+    cone and a whole-number shininess (the common case) takes a loop of its
+    own (``_directional``), which reads neither positions nor any per-point
+    direction.  Called with a literal ``cm`` of 0 (no colour material), the
+    material terms become constants that LLVM moves out of the point loops.
     """
     sign = -1.0 if side == 1 else 1.0
     local = model[MODEL_LOCAL_VIEWER] != 0.0
@@ -142,11 +135,8 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
             dz /= norm
         cos_cut = lights[i, L_SCOS]
         spot = cos_cut > NO_SPOT
-        if not positional and not local and not spot:
-            if whole:
-                _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, shininess, True, m, out)
-            else:
-                _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, shininess, False, m, out)
+        if not positional and not local and not spot and whole:
+            _directional(n, pts, col, sign, i, dx, dy, dz, side, lights, material, cm, m, out)
             continue
         lx = lights[i, L_POS + 0] / lw if positional else 0.0
         ly = lights[i, L_POS + 1] / lw if positional else 0.0
@@ -201,7 +191,7 @@ def shade_points(n, pts, col, side, lights, material, model, cm, out):
             hz = vz + ez
             hn = np.sqrt(hx * hx + hy * hy + hz * hz)
             ndoth = max((nx * hx + ny * hy + nz * hz) / hn, 0.0) if hn > 0.0 else 0.0
-            power = _specular_power(ndoth, shininess, False, m)
+            power = pow_nonneg(ndoth, shininess)
             spec = power if (ndotl > 0.0) & (hn > 0.0) else 0.0
             for c in range(3):
                 out[c * POINTS + k] += att * (

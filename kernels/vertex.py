@@ -242,10 +242,13 @@ def _light_chunk(pos_object, normals, colors, eye_from_object, normal_matrix, no
             for c in range(COLOR_PLANES):
                 col[c * POINTS + k] = colors[k, c]
     for side in range(sides):
-        if n == POINTS:
-            shade_points(POINTS, pts, col, side, lights, material, model, cm[side], lit)
+        # All POINTS points, also those of a short last chunk (their planes hold earlier or zero
+        # points, whose colours are not written): a literal count unrolls and vectorises better.
+        # Without colour material (a literal 0) the material's terms are constants LLVM hoists.
+        if cm[side] == 0:
+            shade_points(POINTS, pts, col, side, lights, material, model, 0, lit)
         else:
-            shade_points(n, pts, col, side, lights, material, model, cm[side], lit)
+            shade_points(POINTS, pts, col, side, lights, material, model, cm[side], lit)
         base = side * (7 if separate else 4)
         if separate:
             for k in range(n):
@@ -265,12 +268,15 @@ _NEED_POSITIONS, _VARYING_NORMALS, _VARYING_COLORS = 1, 2, 4
 
 @njit(forceinline=True, error_model="numpy")
 def _fill_constant_planes(normals, colors, normal_matrix, normal_mode, rescale, flags, pts, col):
-    """The planes ``_light_chunk`` does not gather: zero positions, the one normal, the one colour."""
-    if not flags & _NEED_POSITIONS:
-        for k in range(POINTS):
-            pts[P_PX * POINTS + k] = 0.0
-            pts[P_PY * POINTS + k] = 0.0
-            pts[P_PZ * POINTS + k] = 0.0
+    """The planes ``_light_chunk`` does not gather: zero positions, the one normal, the one colour.
+
+    The gathered planes start at zero too: a short chunk shades all POINTS
+    points, and those past its end must be finite numbers, not stack garbage.
+    """
+    for k in range(POINT_BUFFER):
+        pts[k] = 0.0
+    for k in range(COLOR_BUFFER):
+        col[k] = 0.0
     if not flags & _VARYING_NORMALS:
         nx, ny, nz = _eye_normal(normals, 0, normal_matrix, normal_mode, rescale)
         for k in range(POINTS):
@@ -291,6 +297,8 @@ _GROUPS = 64  # prange iterations: each body call costs far more than a chunk of
 def _light_chunks(first, last, pos_object, normals, colors, eye_from_object, normal_matrix, normal_mode, rescale,
                   lights, material, model, cm, sides, separate, flags, out):
     """Chunks first..last-1 of POINTS vertices, with their buffers on this function's stack."""
+    if first >= last:
+        return  # a small batch leaves most of the groups empty
     pts = stack_empty(POINT_BUFFER, np.float64)
     col = stack_empty(COLOR_BUFFER, np.float64)
     lit = stack_empty(OUT_BUFFER, np.float64)

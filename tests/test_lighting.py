@@ -548,6 +548,24 @@ def test_vertex_colors_with_fractional_shininess_follow_the_gl_equations():
     assert _vertex_cases_follow_the_gl_equations(fractional) > 40
 
 
+def test_vertex_colors_do_not_depend_on_the_batch_size():
+    """The vertex stage lights 64 vertices at a time: short and partial chunks give each vertex its own colour."""
+    from raster import pipeline
+
+    spot = CASES["spot_exponent"][0]  # a spot light: the general point loop
+    directional = CASES["one_light_directional"][0]  # one directional light: the loop of its own
+    positions, normals, colors, _ = spot["mesh"]
+    pos = np.concatenate([positions, np.ones((len(positions), 1))], 1).astype(np.float64)
+    nrm = np.asarray(normals, dtype=np.float64)
+    cols = np.random.default_rng(3).random((len(pos), 4)).astype(np.float32)
+    for spec, cm in ((spot, None), (spot, ("front", "diffuse")), (directional, None)):
+        state = S.draw_state(variant(spec, color_material=cm), SIZE, SIZE)
+        whole = pipeline.vertex_shading(state, pos, cols, nrm).attrs.copy()
+        for lo, hi in ((0, 1), (5, 6), (0, 63), (1, 65), (64, 129), (7, 200)):
+            part = pipeline.vertex_shading(state, pos[lo:hi].copy(), cols[lo:hi].copy(), nrm[lo:hi].copy()).attrs
+            np.testing.assert_array_equal(part, whole[lo:hi], err_msg=f"vertices {lo}..{hi}, colour material {cm}")
+
+
 def test_one_normal_and_one_colour_light_like_a_copy_per_vertex():
     """The vertex stage takes a constant normal and colour as one row: the same outputs as N copies of them."""
     from raster import pipeline
