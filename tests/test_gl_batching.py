@@ -356,3 +356,73 @@ def test_the_pipeline_gets_the_kept_copies_without_copying_and_leaves_them_uncha
     np.testing.assert_array_equal(p1[:, 3], 1.0)
     np.testing.assert_array_equal(t1.ravel(), idx)
     np.testing.assert_array_equal(n1, normals.astype(np.float64))
+
+
+def test_repeated_draws_see_every_change_between_them(ctx, drawn):
+    # Draws of one mesh under different modelviews join one run (a segment with a list of
+    # modelviews; from its second draw on, a shortcut for the same call again); anything GL
+    # reads at the draw that changes between two of them must still reach the picture.
+    # Each change comes after three draws, so that the shortcut is armed.
+    pos, idx, colors = _cube()
+    original = colors.copy()
+    _arrays(pos, colors)
+    gl.glEnableClientState(gl.GL_NORMAL_ARRAY)
+    normals = np.ascontiguousarray(np.tile([[0.0, 0.0, 1.0]], (len(pos), 1)), dtype=np.float32)
+    gl.glNormalPointer(gl.GL_FLOAT, 0, normals)
+    n = idx.size
+    at = iter(range(100))
+
+    def draws():
+        for _ in range(3):
+            gl.glPushMatrix()
+            gl.glTranslated(float(next(at)), 0.0, 0.0)
+            gl.glDrawElements(gl.GL_TRIANGLES, n, gl.GL_UNSIGNED_INT, idx)
+            gl.glPopMatrix()
+
+    draws()
+    colors[0] = (0.0, 0.0, 0.0, 1.0)  # in place
+    draws()
+    gl.glDisableClientState(gl.GL_COLOR_ARRAY)
+    gl.glColor3f(0.5, 0.25, 1.0)
+    draws()
+    gl.glColor3f(1.0, 0.0, 0.0)  # glColor does not count as a state change (no serial)
+    draws()
+    gl.glEnable(gl.GL_CULL_FACE)  # a state change alone: another batch
+    draws()
+    gl.glDisable(gl.GL_CULL_FACE)  # and back: a third
+    draws()
+    idx_before = idx.copy()
+    idx[:3] = idx[3:6]  # the indices in place
+    draws()
+    idx[:] = idx_before
+    gl.glFlush()
+    draws()  # after a flush: a new batch, not the flushed run
+    gl.glEnable(gl.GL_LIGHTING)
+    draws()
+    gl.glNormal3f(1.0, 0.0, 0.0)  # not read: the normal array is on
+    draws()
+    gl.glDisableClientState(gl.GL_NORMAL_ARRAY)
+    draws()
+    gl.glNormal3f(0.0, 1.0, 0.0)  # read now: the current normal
+    draws()
+    gl.glFlush()
+    first, culled, third, second, lit = drawn
+    v = len(pos)
+    x = first["positions"][:, 0].reshape(-1, v) - pos[:, 0].astype(np.float64)
+    np.testing.assert_allclose(x[:, 0], np.arange(12), atol=1e-12)
+    c = first["colors"].reshape(-1, v, 4)[:, 0]
+    np.testing.assert_array_equal(c[:3], np.tile(original[0], (3, 1)))
+    np.testing.assert_array_equal(c[3:6], [(0, 0, 0, 1)] * 3)
+    np.testing.assert_array_equal(c[6:9], [(0.5, 0.25, 1.0, 1.0)] * 3)
+    np.testing.assert_array_equal(c[9:12], [(1.0, 0.0, 0.0, 1.0)] * 3)
+    assert first["state"].cull_face is None and culled["state"].cull_face == "back"
+    assert third["state"].cull_face is None
+    assert len(culled["positions"]) == 3 * v and len(third["positions"]) == 6 * v
+    t = third["triangles"].reshape(6, -1, 3) - (np.arange(6) * v)[:, None, None]
+    np.testing.assert_array_equal(t[:3].reshape(3, -1), np.tile(idx_before, (3, 1)))
+    np.testing.assert_array_equal(t[3:, 0], np.tile(idx_before[3:6], (3, 1)))
+    assert second["state"].lighting is None and len(second["positions"]) == 3 * v
+    assert lit["state"].lighting is not None
+    nrm = lit["normals"].reshape(-1, v, 3)[:, 0]
+    np.testing.assert_allclose(nrm, [(0, 0, 1)] * 6 + [(1, 0, 0)] * 3 + [(0, 1, 0)] * 3, atol=1e-12)
+    assert ctx.segments_drawn == 36

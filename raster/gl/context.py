@@ -93,6 +93,7 @@ UNIMPLEMENTED = {
     **{c.GL_CLIP_PLANE0 + i: f"GL_CLIP_PLANE{i}" for i in range(6)},
 }
 
+_LIGHTING = c.GL_LIGHTING
 CLIENT_ARRAYS = (c.GL_VERTEX_ARRAY, c.GL_COLOR_ARRAY, c.GL_NORMAL_ARRAY, c.GL_TEXTURE_COORD_ARRAY)
 
 _current: "Context | None" = None
@@ -125,9 +126,12 @@ def keep_pointer(ctx, which, spec: ClientArray) -> None:
     """
     old = ctx.arrays.get(which)
     if old is not None and old.snapshot is not None and (old.size, old.gl_type, old.stride) == (
-            spec.size, spec.gl_type, spec.stride):
+            spec.size, spec.gl_type, spec.stride) and old.data.nbytes == spec.data.nbytes:
         spec.snapshot = old.snapshot
     ctx.arrays[which] = spec
+
+_NO_NORMAL, _NO_TEXCOORD = (0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0)  # _Segment's defaults
+
 
 @dataclass(slots=True)
 class _Segment:
@@ -139,9 +143,12 @@ class _Segment:
     color: tuple  # the constant colour when ``colors`` is None (clamped unless lit)
     triangles: np.ndarray  # (M, 3) integers into this segment's vertices (int64, or a GL_TRIANGLES list's own type)
     normals: np.ndarray | None = None  # (N, 3) float64 object-space normals (lit draws), or None
-    normal: tuple = (0.0, 0.0, 1.0)  # the constant normal when ``normals`` is None
+    normal: tuple = (0.0, 0.0, 1.0)  # the constant normal when ``normals`` is None (unread when unlit)
     texcoords: np.ndarray | None = None  # (N, 4) float64 texture coordinates (textured draws), or None
     texcoord: tuple = (0.0, 0.0, 0.0, 1.0)  # the constant coordinate when ``texcoords`` is None
+    # A run of draws of these same arrays one after another (a cube per object), one modelview
+    # each, the first being ``eye_from_object``; None for a single draw.
+    modelviews: list | None = None
 
 
 class Context:
@@ -192,12 +199,19 @@ class Context:
         self.hints: dict[int, int] = {}
 
         self.matrix_mode = c.GL_MODELVIEW
-        self.stacks = {mode: [np.eye(4)] for mode in MAX_STACK_DEPTH}
+        self.stacks = {mode: [np.eye(4)] for mode in MAX_STACK_DEPTH}  # the lists are never replaced
+        # The stacks the per-object calls and draws read, looked up once (glMatrixMode sets the first two).
+        self.stack = self.stacks[c.GL_MODELVIEW]  # the current one
+        self.stack_depth = MAX_STACK_DEPTH[c.GL_MODELVIEW]
+        self.modelview_stack = self.stacks[c.GL_MODELVIEW]
+        self.projection_stack = self.stacks[c.GL_PROJECTION]
+        self.texture_stack = self.stacks[c.GL_TEXTURE]
 
         self.arrays: dict[int, ClientArray] = {}
         # (mode, count, index type) -> (the indices' bytes, triangles, vertex count) of long
         # index lists (raster.gl.geometry._long_elements)
         self.element_lists: dict = {}
+        self.last_elements = None  # the last short list's (mode, count, type, dtype, bytes, triangles, n)
 
         # -- lighting (raster.gl.lightstate): lights in eye space, GL's defaults
         self.lights = [lightstate.default_light(i) for i in range(lightstate.MAX_LIGHTS)]
@@ -236,6 +250,9 @@ class Context:
         self._key_cache = None  # (serial, projection, texture matrix, modelview or None, lit, key)
         self._finite_positions = None  # the last positions array found all finite
         self._kept_colors = None  # (snapshot, prepare, prepared colours): _prepared_colors
+        # (submit's arguments, the current normal and texture coordinate, the modelviews of the
+        # run they extended): submit's shortcut for the same draw again, None when it may not apply
+        self._run = None
 
     # -- being current --------------------------------------------------------
 
@@ -281,17 +298,19 @@ class Context:
 
     # -- matrices --------------------------------------------------------------------
 
-    @property
-    def stack(self) -> list:
-        return self.stacks[self.matrix_mode]
+    def set_matrix_mode(self, mode: int) -> None:
+        """Make ``mode``'s stack the one matrix calls act on (``mode`` already validated)."""
+        self.matrix_mode = mode
+        self.stack = self.stacks[mode]
+        self.stack_depth = MAX_STACK_DEPTH[mode]
 
     @property
     def modelview(self) -> np.ndarray:
-        return self.stacks[c.GL_MODELVIEW][-1]
+        return self.modelview_stack[-1]
 
     @property
     def projection(self) -> np.ndarray:
-        return self.stacks[c.GL_PROJECTION][-1]
+        return self.projection_stack[-1]
 
     def set_matrix(self, m: np.ndarray) -> None:
         """Replace the top of the current stack (C-order float64, as kernels.matrix takes it)."""
@@ -339,12 +358,11 @@ class Context:
         the projection, texture matrix and (when texgen reads it) modelview on top of their
         stacks are the same objects: matrices are replaced, never changed in place.
         """
-        stacks = self.stacks
-        projection, texture_matrix = stacks[c.GL_PROJECTION][-1], stacks[c.GL_TEXTURE][-1]
+        projection, texture_matrix = self.projection_stack[-1], self.texture_stack[-1]
         cache = self._key_cache
         if (cache is not None and cache[0] == self.state_serial and cache[1] is projection
                 and cache[2] is texture_matrix and cache[4] == lit
-                and (cache[3] is None or cache[3] is stacks[c.GL_MODELVIEW][-1])):
+                and (cache[3] is None or cache[3] is self.modelview_stack[-1])):
             return cache[5]
         self._check_implemented()
         key = self._draw_key(lit)
@@ -353,11 +371,11 @@ class Context:
                 or not np.isfinite(projection).all()):  # every vertex non-finite in clip space: dropped
             key = None
         texgen_mv = key is not None and key[-1] is not None and key[-1][3] is not None
-        mv = stacks[c.GL_MODELVIEW][-1] if texgen_mv else None
+        mv = self.modelview_stack[-1] if texgen_mv else None
         self._key_cache = (self.state_serial, projection, texture_matrix, mv, lit, key)
         return key
 
-    def submit(self, positions: np.ndarray, triangles: np.ndarray, colors, normals=None, *,
+    def submit(self, positions: np.ndarray, triangles: np.ndarray, colors, normals=None,
                unlit: bool = False, texcoords=None) -> None:
         """Queue one draw.
 
@@ -372,8 +390,17 @@ class Context:
         ``unlit`` draws without lighting whatever GL_LIGHTING says (colours
         lit already, see raster.gl.geometry's per-vertex materials).
         """
-        lit = self.enabled[c.GL_LIGHTING] and not unlit
+        lit = self.enabled[_LIGHTING] and not unlit
         key = self._current_key(lit)
+        run = self._run
+        if (run is not None and key is self._batch_key and positions is run[0] and triangles is run[1]
+                and colors is run[2] and normals is run[3] and texcoords is run[4]
+                and self.normal is run[5] and self.texcoord is run[6]):
+            # The same arguments and state as the draw that extended the last run: one more of it.
+            run[7].append(self.modelview_stack[-1])
+            return
+        given = (positions, triangles, colors, normals, texcoords, self.normal, self.texcoord)
+        self._run = None
         # Primitives with a non-finite vertex are dropped, as Mesa drops them.
         if positions is not self._finite_positions:
             bad = ~np.isfinite(positions).all(axis=1)
@@ -385,38 +412,52 @@ class Context:
         if len(triangles) == 0 or key is None:
             return
         # A non-finite modelview draws nothing either: flush drops those segments.
-        mv = self.modelview
-        if key is not self._batch_key and key != self._batch_key:
-            self.flush()
-            self._batch_key = key
-            self._batch_state = self._draw_state(lit)
-        if not lit:
-            if isinstance(colors, tuple):
-                seg = _Segment(mv, positions, None, _clamp_color(colors), triangles)
-            else:  # clamped at flush, over the whole batch at once
-                seg = _Segment(mv, positions, colors, None, triangles)
-        else:
-            if not self.enabled[c.GL_COLOR_MATERIAL]:
-                colors = (1.0, 1.0, 1.0, 1.0)  # lighting ignores the colour without colour material
-            if isinstance(colors, tuple):
-                seg = _Segment(mv, positions, None, _nan_to_one(colors), triangles)
-            else:
-                seg = _Segment(mv, positions, colors, None, triangles)
+        mv = self.modelview_stack[-1]
+        if key is not self._batch_key:
+            if key != self._batch_key:
+                self.flush()
+                self._batch_key = key
+                self._batch_state = self._draw_state(lit)
+            self._batch_key = key  # an equal key made anew: the same batch
+        color_array = color = None
+        if lit and not self.enabled[c.GL_COLOR_MATERIAL]:
+            color = (1.0, 1.0, 1.0, 1.0)  # lighting ignores the colour without colour material
+        elif isinstance(colors, tuple):
+            color = _nan_to_one(colors) if lit else _clamp_color(colors)
+        else:  # clamped (unlit) at flush, over the whole batch at once
+            color_array = colors
+        normal_array, normal = None, _NO_NORMAL
         if lit or (key[-1] is not None and texstate.sphere_mapped(self)):
             if normals is None:
                 normals = self.normal
             if isinstance(normals, tuple):
-                seg.normal = normals
+                normal = normals
             else:
-                seg.normals = normals
+                normal_array = normals
+        texcoord_array, texcoord = None, _NO_TEXCOORD
         if key[-1] is not None:
             if texcoords is None:
                 texcoords = self.texcoord
             if isinstance(texcoords, tuple):
-                seg.texcoord = texcoords
+                texcoord = texcoords
             else:
-                seg.texcoords = texcoords
-        self._segments.append(seg)
+                texcoord_array = texcoords
+        segments = self._segments
+        if segments:
+            last = segments[-1]
+            if (last.positions is positions and last.triangles is triangles and last.colors is color_array
+                    and last.normals is normal_array and last.texcoords is texcoord_array
+                    and last.color == color and last.normal == normal and last.texcoord == texcoord):
+                # The same mesh again (under another modelview, or the same): one more of its run.
+                if last.modelviews is None:
+                    last.modelviews = [last.eye_from_object, mv]
+                else:
+                    last.modelviews.append(mv)
+                if positions is self._finite_positions and triangles is given[1]:
+                    self._run = given + (last.modelviews,)  # the next such draw takes the path above
+                return
+        segments.append(_Segment(mv, positions, color_array, color, triangles, normal_array, normal,
+                                 texcoord_array, texcoord))
 
     def _prepared_colors(self, colors: np.ndarray, prepare) -> np.ndarray:
         """``prepare(colors)`` (clamped, or NaN as 1), kept for a snapshot: a read-only array
@@ -458,18 +499,23 @@ class Context:
         self._segments = []
         self._batch_key = None
         self._batch_state = None
+        self._run = None
 
-        segments, eye_from_object = _finite_segments(segments)
+        segments, eye_from_object = _finite_segments(*_per_draw(segments))
         if not segments:
             return
         lit = state.lighting
         one_modelview = eye_from_object.ndim == 2
-        counts = np.fromiter((len(s.positions) for s in segments), dtype=np.int64, count=len(segments))
         # One mesh drawn many times (a cube per object): the same arrays in every segment.
         first = segments[0]
         instanced = len(segments) > 1 and all(
-            s.positions is first.positions and s.triangles is first.triangles and s.colors is first.colors
+            s is first or (s.positions is first.positions and s.triangles is first.triangles
+                           and s.colors is first.colors)
             for s in segments)
+        if instanced:
+            counts = np.full(len(segments), len(first.positions), dtype=np.int64)
+        else:
+            counts = np.fromiter((len(s.positions) for s in segments), dtype=np.int64, count=len(segments))
         if one_modelview:
             state.eye_from_object = eye_from_object
             positions = first.positions if len(segments) == 1 else np.concatenate([s.positions for s in segments])
@@ -495,7 +541,7 @@ class Context:
                 else:
                     normals = _joined_normals(segments)
             else:
-                normals = _eye_normals(segments, lit.normals)
+                normals = _eye_normals(segments, eye_from_object, lit.normals)
                 lit.normals = "as_given"  # done here, per segment
 
         # Each segment's triangles index its own vertices: shifted by where those start.
@@ -584,13 +630,28 @@ def _writeable(a: np.ndarray) -> np.ndarray:
     return a.copy()
 
 
-def _finite_segments(segments: list):
+def _per_draw(segments: list):
+    """(segments, modelviews), one of each per draw: a run (``_Segment.modelviews``) repeats its segment."""
+    if len(segments) == 1 and segments[0].modelviews is not None:  # one mesh, many modelviews
+        return [segments[0]] * len(segments[0].modelviews), segments[0].modelviews
+    draws, modelviews = [], []
+    for s in segments:
+        if s.modelviews is None:
+            draws.append(s)
+            modelviews.append(s.eye_from_object)
+        else:
+            draws.extend([s] * len(s.modelviews))
+            modelviews.extend(s.modelviews)
+    return draws, modelviews
+
+
+def _finite_segments(segments: list, modelviews: list):
     """The segments whose modelview is finite (the others draw nothing), and their modelview:
     one (4, 4) matrix when they share it, else (S, 4, 4) one per segment."""
-    first = segments[0].eye_from_object
-    if all(s.eye_from_object is first for s in segments):  # pushed and popped, or never changed
+    first = modelviews[0]
+    if all(m is first for m in modelviews):  # pushed and popped, or never changed
         return (segments, first) if np.isfinite(first).all() else ([], first)
-    mats = np.array([s.eye_from_object for s in segments], dtype=np.float64)  # (S, 4, 4); faster than np.stack
+    mats = np.array(modelviews, dtype=np.float64)  # (S, 4, 4); faster than np.stack
     finite = np.isfinite(mats).all(axis=(1, 2))
     if not finite.all():
         segments = [s for s, ok in zip(segments, finite.tolist()) if ok]
@@ -615,22 +676,22 @@ def _object_normals(s: _Segment) -> np.ndarray:
     return np.broadcast_to(np.asarray(s.normal, dtype=np.float64), (len(s.positions), 3))
 
 
-def _eye_normals(segments: list, mode: str) -> np.ndarray:
+def _eye_normals(segments: list, eye_from_object: np.ndarray, mode: str) -> np.ndarray:
     """The segments' normals in eye space as the pipeline's vertex stage makes them, each for its
-    own modelview: the inverse transpose, then GL_NORMALIZE or GL_RESCALE_NORMAL (``mode``).
+    own modelview (``eye_from_object`` (S, 4, 4)): the inverse transpose, then GL_NORMALIZE or
+    GL_RESCALE_NORMAL (``mode``).
 
     ``raster.lighting.normal_transform`` per segment, vectorised over them: one stacked
     inverse (the same LAPACK solve per matrix) unless one is singular.
     """
-    m3 = np.stack([s.eye_from_object[:3, :3] for s in segments]).astype(np.float64)
+    m3 = np.ascontiguousarray(eye_from_object[:, :3, :3])
     try:
         inv = np.linalg.inv(m3)
         nm = inv.transpose(0, 2, 1)
         rows = np.linalg.norm(inv[:, 2], axis=1)
         rescale = np.divide(1.0, rows, out=np.zeros_like(rows), where=rows > 0)
     except np.linalg.LinAlgError:  # a singular one among them: the pipeline's rule for each
-        parts = [lowering.normal_transform(np.ascontiguousarray(s.eye_from_object, dtype=np.float64), mode)
-                 for s in segments]
+        parts = [lowering.normal_transform(np.ascontiguousarray(m), mode) for m in eye_from_object]
         nm = np.stack([p[0] for p in parts])
         rescale = np.array([p[2] for p in parts])
     counts = np.array([len(s.positions) for s in segments])

@@ -58,18 +58,43 @@ def raise_pending(ctx, operation, args, result=None):
                       pyArgs=args, cArgs=args)
 
 
+def _raise_recorded(ctx, result, args, operation) -> None:
+    """After a checked call: raise the recorded error as PyOpenGL's checker does, if it is on."""
+    if ctx.checking and ctx.error_checking:
+        raise GLError(ctx.take_error(), result, cArguments=args, baseOperation=operation,
+                      pyArgs=args, cArgs=args)
+
+
+def _refused(ctx, e: Invalid, check: bool, args, operation):
+    """A call its ``impl`` rejected: GL's error recorded (and raised, if checked), its result."""
+    ctx.record(e.code)
+    if check:
+        _raise_recorded(ctx, e.result, args, operation)
+    return e.result
+
+
 def gl_function(*, in_begin: bool = False, check: bool = True, name: str | None = None,
                 keeps_draw_state: bool = False):
-    """Make ``impl(ctx, *args)`` a GL entry point (see the module docstring)."""
-    bump = not keeps_draw_state
+    """Make ``impl(ctx, *args)`` a GL entry point (see the module docstring).
+
+    An ``impl`` whose parameters are all plain positional ones (most: GL's C entry points,
+    which PyOpenGL calls positionally too) gets a wrapper that calls it with those
+    arguments spelled out: ``impl(ctx, *args, **kwargs)`` cost about 0.2 us a call, as
+    much as a glPushMatrix's work.  Any other call (keywords, another argument count,
+    between glBegin and glEnd, no context) goes through the general wrapper.
+    """
+    bump = 0 if keeps_draw_state else 1
 
     def deco(impl):
-        def wrapper(*args, **kwargs):
+        params = list(inspect.signature(impl).parameters.values())[1:]
+        plain = all(p.kind is p.POSITIONAL_OR_KEYWORD and p.default is p.empty for p in params)
+        arity = len(params) if plain else -1
+
+        def general(*args, **kwargs):
             ctx = _context._current
             if ctx is None:
-                raise NoContext(f"{wrapper.__name__}: no raster.gl context is current")
-            if bump:
-                ctx.state_serial += 1
+                raise NoContext(f"{public.__name__}: no raster.gl context is current")
+            ctx.state_serial += bump
             if ctx.in_begin and not in_begin:
                 ctx.record(GL_INVALID_OPERATION)
                 result = None
@@ -77,19 +102,41 @@ def gl_function(*, in_begin: bool = False, check: bool = True, name: str | None 
                 try:
                     result = impl(ctx, *args, **kwargs)
                 except Invalid as e:
-                    ctx.record(e.code)
-                    result = e.result
-            if check and ctx.error and ctx.checking and ctx.error_checking:
-                raise GLError(ctx.take_error(), result, cArguments=args, baseOperation=wrapper,
-                              pyArgs=args, cArgs=args)
+                    return _refused(ctx, e, check, args, public)
+            if check and ctx.error:
+                _raise_recorded(ctx, result, args, public)
             return result
 
-        functools.update_wrapper(wrapper, impl)
-        del wrapper.__wrapped__
-        wrapper.__name__ = wrapper.__qualname__ = name or impl.__name__
-        params = list(inspect.signature(impl).parameters.values())[1:]
-        wrapper.__signature__ = inspect.Signature(params)
-        return wrapper
+        def positional(*args):
+            ctx = _context._current
+            if ctx is None or ctx.in_begin or len(args) != arity:
+                return general(*args)
+            ctx.state_serial += bump
+            try:
+                if arity == 0:
+                    result = impl(ctx)
+                elif arity == 3:
+                    result = impl(ctx, args[0], args[1], args[2])
+                elif arity == 4:
+                    result = impl(ctx, args[0], args[1], args[2], args[3])
+                elif arity == 1:
+                    result = impl(ctx, args[0])
+                elif arity == 2:
+                    result = impl(ctx, args[0], args[1])
+                else:
+                    result = impl(ctx, *args)
+            except Invalid as e:
+                return _refused(ctx, e, check, args, public)
+            if check and ctx.error:
+                _raise_recorded(ctx, result, args, public)
+            return result
+
+        public = positional if plain else general
+        functools.update_wrapper(public, impl)
+        del public.__wrapped__
+        public.__name__ = public.__qualname__ = name or impl.__name__
+        public.__signature__ = inspect.Signature(params)
+        return public
 
     return deco
 

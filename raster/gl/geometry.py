@@ -615,12 +615,15 @@ def _snapshot(spec: ClientArray, count: int, convert) -> np.ndarray:
     GL reads client arrays when the draw is made; the draw is deferred, so it keeps a copy
     (the result of ``convert`` must not share the caller's memory).
     """
+    kept = spec.snapshot
+    if kept is not None and kept[0] == count:
+        raw = kept[1]
+        if spec.data.tobytes() == raw if len(raw) < MEMCMP_BYTES else same_bytes(spec.data, raw):
+            return kept[2]
     data = spec.data
     if data.nbytes > SNAPSHOT_BYTES:
+        spec.snapshot = None
         return convert(_rows(spec, count))
-    kept = spec.snapshot
-    if kept is not None and kept[0] == count and same_bytes(data, kept[1]):
-        return kept[2]
     raw = data.tobytes()
     out = read_only(convert(_rows(spec, count)))
     spec.snapshot = (count, raw, out)
@@ -672,9 +675,10 @@ def _texcoords(rows: np.ndarray) -> np.ndarray:
 
 _VERTEX_ARRAY, _COLOR_ARRAY, _NORMAL_ARRAY, _TEXCOORD_ARRAY = (
     c.GL_VERTEX_ARRAY, c.GL_COLOR_ARRAY, c.GL_NORMAL_ARRAY, c.GL_TEXTURE_COORD_ARRAY)
+_TEXTURE_2D, _LIGHTING = c.GL_TEXTURE_2D, c.GL_LIGHTING
 
 
-def _arrays_draw(ctx, mode, count, triangles):
+def _arrays_draw(ctx, count, triangles):
     """Fetch the enabled arrays for vertices 0..count-1 and queue ``triangles`` into them."""
     arrays, enabled = ctx.arrays, ctx.client_enabled
     spec = arrays.get(_VERTEX_ARRAY)
@@ -686,15 +690,15 @@ def _arrays_draw(ctx, mode, count, triangles):
     if cspec is not None and enabled[_COLOR_ARRAY]:
         colors = _snapshot(cspec, count, _COLOR_CONVERTERS[cspec.gl_type])
     normals = texcoords = None
-    textured = ctx.enabled[c.GL_TEXTURE_2D]
-    if textured or ctx.lit:
+    textured = ctx.enabled[_TEXTURE_2D]
+    if textured or ctx.enabled[_LIGHTING]:
         nspec = arrays.get(_NORMAL_ARRAY)
         if nspec is not None and enabled[_NORMAL_ARRAY]:
             normals = _snapshot(nspec, count, _NORMAL_CONVERTERS[nspec.gl_type])
         tspec = arrays.get(_TEXCOORD_ARRAY)
         if textured and tspec is not None and enabled[_TEXCOORD_ARRAY]:
             texcoords = _snapshot(tspec, count, _texcoords)
-    ctx.submit(positions, triangles, colors, normals, texcoords=texcoords)
+    ctx.submit(positions, triangles, colors, normals, False, texcoords)
 
 
 @gl_function(keeps_draw_state=True)
@@ -704,7 +708,7 @@ def glDrawArrays(ctx, mode, first, count):
     if count == 0:
         return
     tris = assembly.triangles(mode, count, _quad_diagonal(ctx, indexed=False)) + first
-    _arrays_draw(ctx, mode, first + count, tris)
+    _arrays_draw(ctx, first + count, tris)
 
 
 _INDEX_TYPES = {c.GL_UNSIGNED_BYTE: np.uint8, c.GL_UNSIGNED_SHORT: np.uint16, c.GL_UNSIGNED_INT: np.uint32}
@@ -767,6 +771,22 @@ _ELEMENT_CALLS = {(m, t): np.dtype(d) for m in assembly.TRIANGLE_MODES for t, d 
 
 
 def _draw_elements(ctx, mode, count, gl_type, indices):
+    # The same short index list as the last draw (a mesh drawn per object): its triangles
+    # again, after a comparison of the bytes (GL reads the indices at each draw).
+    # The same int objects (a constant, a count computed once) or equal ints (not 3.0 for 3).
+    last = ctx.last_elements  # (mode, count, gl_type, index dtype, bytes, triangles, vertex count)
+    if (last is not None and type(indices) is np.ndarray and mode is last[0] and gl_type is last[2]
+            and (count is last[1] or (count == last[1] and type(count) is int))
+            and indices.dtype is last[3] and indices.size == count and indices.tobytes() == last[4]):
+        _arrays_draw(ctx, last[6], last[5])
+        return
+    found = _element_lookup(ctx, mode, count, gl_type, indices)
+    if found is not None:
+        _arrays_draw(ctx, found[1], found[0])
+
+
+def _element_lookup(ctx, mode, count, gl_type, indices):
+    """(triangles, vertex count) of a glDrawElements call, validated; None when it draws nothing."""
     dtype = _ELEMENT_CALLS.get((mode, gl_type)) if type(mode) is int and type(gl_type) is int else None
     if dtype is None:  # not the plain case: validate one by one, for GL's error or the right exception
         mode = _mode(mode)
@@ -774,7 +794,7 @@ def _draw_elements(ctx, mode, count, gl_type, indices):
     count = enum(count)
     if count <= 0:
         non_negative(count)
-        return
+        return None
     if indices is None or isinstance(indices, int):
         raise TypeError("raster.gl has no element buffers: pass the indices themselves")
     if type(indices) is np.ndarray and indices.dtype == dtype:
@@ -784,19 +804,21 @@ def _draw_elements(ctx, mode, count, gl_type, indices):
     if idx.size < count:
         raise Invalid(c.GL_INVALID_OPERATION)  # would read past the index array
     if count <= ELEMENTS_CACHED:
-        key = (mode, count, idx.dtype.char, (idx if idx.size == count else idx[:count]).tobytes())
+        raw = (idx if idx.size == count else idx[:count]).tobytes()
+        key = (mode, count, idx.dtype.char, raw)
         found = _elements.get(key)
         if found is None:
             if len(_elements) >= 256:
                 _elements.clear()
             tris, n = _element_triangles(mode, count, idx)
             found = _elements[key] = (read_only(tris), n)
-        tris, n = found
-    else:
-        tris, n = _long_elements(ctx, mode, count, idx)
-    if len(tris) == 0:
-        return
-    _arrays_draw(ctx, mode, n, tris)
+        if len(found[0]) == 0:
+            return None
+        if type(indices) is np.ndarray and indices.size == count and type(count) is int:
+            ctx.last_elements = (mode, count, gl_type, indices.dtype, raw, *found)
+        return found
+    found = _long_elements(ctx, mode, count, idx)
+    return found if len(found[0]) else None
 
 
 @gl_function(keeps_draw_state=True)

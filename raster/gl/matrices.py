@@ -64,6 +64,7 @@ def _safely(build, *args) -> np.ndarray:
 
 _F32X3 = struct.Struct("3f")
 _F32X4 = struct.Struct("4f")
+_pack3, _unpack3, _pack4, _unpack4 = _F32X3.pack, _F32X3.unpack, _F32X4.pack, _F32X4.unpack
 
 
 def _f32(values):
@@ -94,7 +95,7 @@ def _multiply(ctx, m: np.ndarray) -> None:
 
 @gl_function(keeps_draw_state=True)
 def glMatrixMode(ctx, mode):
-    ctx.matrix_mode = lookup(MAX_STACK_DEPTH, mode)
+    ctx.set_matrix_mode(lookup(MAX_STACK_DEPTH, mode))
 
 
 @gl_function(keeps_draw_state=True)
@@ -125,7 +126,7 @@ def glMultMatrixd(ctx, m):
 @gl_function(keeps_draw_state=True)
 def glPushMatrix(ctx):
     stack = ctx.stack
-    if len(stack) >= MAX_STACK_DEPTH[ctx.matrix_mode]:
+    if len(stack) >= ctx.stack_depth:
         raise Invalid(c.GL_STACK_OVERFLOW)
     stack.append(stack[-1])  # shared: stacked matrices are never changed in place
 
@@ -138,10 +139,14 @@ def glPopMatrix(ctx):
     stack.pop()
 
 
+_empty = np.empty
+_translate_kernel, _rotate_kernel = matrix_kernel.translate, matrix_kernel.rotate
+
+
 def _translate(ctx, x, y, z):
     stack = ctx.stack
-    out = np.empty((4, 4))
-    matrix_kernel.translate(out, stack[-1], x, y, z)
+    out = _empty((4, 4))
+    _translate_kernel(out, stack[-1], x, y, z)
     stack[-1] = out
 
 
@@ -158,24 +163,30 @@ def _rotate(ctx, angle, x, y, z):
         return  # Mesa leaves the matrix as it is
     # One test for the usual case: the sum is finite only if every term is (a finite sum that
     # overflows takes the four tests).
-    if not math.isfinite(angle + x + y + z) and not all(map(math.isfinite, (angle, x, y, z))):
+    if not _isfinite(angle + x + y + z) and not all(map(_isfinite, (angle, x, y, z))):
         _multiply(ctx, _NAN)
         return
-    norm = math.hypot(x, y, z)
-    a = math.radians(angle)
+    norm = _hypot(x, y, z)
+    a = _radians(angle)
     stack = ctx.stack
-    out = np.empty((4, 4))
-    matrix_kernel.rotate(out, stack[-1], x / norm, y / norm, z / norm, math.cos(a), math.sin(a))
+    out = _empty((4, 4))
+    _rotate_kernel(out, stack[-1], x / norm, y / norm, z / norm, _cos(a), _sin(a))
     stack[-1] = out
+
+
+_hypot, _radians, _cos, _sin, _isfinite = math.hypot, math.radians, math.cos, math.sin, math.isfinite
 
 
 @gl_function(keeps_draw_state=True)
 def glTranslatef(ctx, x, y, z):
-    try:  # _f32, inline: the call a scene makes per object
-        x, y, z = _F32X3.unpack(_F32X3.pack(x, y, z))
+    try:  # _f32 and _translate, inline: the call a scene makes per object
+        x, y, z = _unpack3(_pack3(x, y, z))
     except (struct.error, OverflowError):
         x, y, z = _f32((x, y, z))
-    _translate(ctx, x, y, z)
+    stack = ctx.stack
+    out = _empty((4, 4))
+    _translate_kernel(out, stack[-1], x, y, z)
+    stack[-1] = out
 
 
 @gl_function(keeps_draw_state=True)
@@ -196,7 +207,7 @@ def glScaled(ctx, x, y, z):
 @gl_function(keeps_draw_state=True)
 def glRotatef(ctx, angle, x, y, z):
     try:  # _f32, inline
-        angle, x, y, z = _F32X4.unpack(_F32X4.pack(angle, x, y, z))
+        angle, x, y, z = _unpack4(_pack4(angle, x, y, z))
     except (struct.error, OverflowError):
         angle, x, y, z = _f32((angle, x, y, z))
     _rotate(ctx, angle, x, y, z)
