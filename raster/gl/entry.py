@@ -80,8 +80,9 @@ def gl_function(*, in_begin: bool = False, check: bool = True, name: str | None 
     An ``impl`` whose parameters are all plain positional ones (most: GL's C entry points,
     which PyOpenGL calls positionally too) gets a wrapper that calls it with those
     arguments spelled out: ``impl(ctx, *args, **kwargs)`` cost about 0.2 us a call, as
-    much as a glPushMatrix's work.  Any other call (keywords, another argument count,
-    between glBegin and glEnd, no context) goes through the general wrapper.
+    much as a glPushMatrix's work.  It takes no keywords (PyOpenGL's C entry points take
+    none either); a call with another argument count (the TypeError), between glBegin
+    and glEnd or without a context goes through the general wrapper.
     """
     bump = 0 if keeps_draw_state else 1
 
