@@ -152,11 +152,16 @@ def _cover_block(key, edges, dblock, pe, pf, mask, w1, w2):
 
 @njit(forceinline=True, error_model="numpy")
 def _any(mask):
-    """Whether any pixel of the block passed (a separate loop: a count inside the block loop halved its speed)."""
-    r = False
+    """Whether any pixel of the block passed (a separate loop: a count inside the block loop halved its speed).
+
+    An OR of bytes, which LLVM reduces in vector lanes: an OR of booleans it
+    unrolled into 64 scalar ORs, a sixth of the raster kernel's time in the
+    fill scene.
+    """
+    r = np.uint8(0)
     for k in range(BLOCK_PIXELS):
-        r |= mask[k]
-    return r
+        r |= np.uint8(mask[k])
+    return r != 0
 
 
 @njit(forceinline=True, error_model="numpy")
