@@ -19,7 +19,8 @@ takes the tracked colours from the vertex colours.
 
 from __future__ import annotations
 
-from dataclasses import astuple, replace
+import operator
+from dataclasses import fields, replace
 
 import numpy as np
 
@@ -96,9 +97,18 @@ def normal_mode(ctx) -> str:
     return "as_given"
 
 
+# A light's or material's fields as a tuple in one C call: they hold tuples and floats, never
+# changed in place, so the shallow tuple is the key (dataclasses.astuple deep-copied them:
+# about 0.3 ms a lit frame whose lights and materials are set again every frame).
+_MATERIAL_FIELDS = tuple(f.name for f in fields(MaterialState))
+_material_values = operator.attrgetter(*_MATERIAL_FIELDS)
+_light_values = operator.attrgetter(*(f.name for f in fields(LightSource)))
+
+
 def _material_key(m: MaterialState, masked: tuple) -> tuple:
-    return tuple(None if name in masked else value
-                 for name, value in zip(("emission", "ambient", "diffuse", "specular", "shininess"), astuple(m)))
+    if not masked:
+        return _material_values(m)
+    return tuple(None if name in masked else value for name, value in zip(_MATERIAL_FIELDS, _material_values(m)))
 
 
 def lighting_key(ctx) -> tuple:
@@ -108,7 +118,7 @@ def lighting_key(ctx) -> tuple:
     them, so a glColor between draws under GL_COLOR_MATERIAL splits nothing.
     """
     skip = tracked(ctx)
-    lights = tuple((i, astuple(ctx.lights[i])) for i in range(MAX_LIGHTS) if ctx.enabled[LIGHTS[i]])
+    lights = tuple((i, _light_values(ctx.lights[i])) for i in range(MAX_LIGHTS) if ctx.enabled[LIGHTS[i]])
     cm = (ctx.color_material_face, ctx.color_material_mode) if ctx.enabled[c.GL_COLOR_MATERIAL] else None
     return (lights, ctx.light_model_ambient, ctx.local_viewer, ctx.two_side, ctx.color_control, cm,
             _material_key(ctx.materials[c.GL_FRONT], skip.get(c.GL_FRONT, ())),
