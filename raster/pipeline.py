@@ -229,8 +229,11 @@ def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
     if cols.shape != (n, 4) and cols.shape != (1, 4):
         raise ValueError(f"colors must have shape ({n}, 4) or (1, 4), got {cols.shape}")
     if lit is None:
-        # GL clamps colours to [0, 1] after lighting, here with none, before rasterization.
-        return Shading(np.clip(np.broadcast_to(cols, (n, 4)), 0.0, 1.0), 4, False, False, *_NO_LIGHTS)
+        # GL clamps colours to [0, 1] after lighting, here with none, before rasterization; into
+        # the workspace, since a fresh array of a big mesh pays its page faults every frame.
+        attrs = workspace.get("attrs", (n, 4), np.float32)
+        np.clip(np.broadcast_to(cols, (n, 4)), 0.0, 1.0, out=attrs)
+        return Shading(attrs, 4, False, False, *_NO_LIGHTS)
     nrm = _normals(normals, n, state, one_row=True)
     cols = np.ascontiguousarray(cols, dtype=np.float32)
     mv = np.ascontiguousarray(state.eye_from_object, dtype=np.float64)
