@@ -572,8 +572,33 @@ def _packed_fixed_jit(texels, wrap_s, wrap_t):
     return rgba8
 
 
+@intrinsic
+def _load_sext(typingctx, arr, k):
+    """``arr[k]`` of a C-contiguous 1-D array at an int32 index known to be in range, addressed as
+    data + sext(k): a vectorised loop of these becomes a gather with 32-bit indices (vpgatherdd).
+
+    Numba's own indexing widens the index to int64 first (zero-extending an
+    unsigned one), and the loop then did its index arithmetic in 64-bit lanes
+    and gathered with 64-bit indices (vpmovzxdq, vpmuldq, vpgatherqd).
+    """
+    if not (isinstance(arr, types.Array) and arr.ndim == 1 and arr.layout == "C" and k == types.int32):
+        return None
+
+    def codegen(context, builder, sig, args):
+        data = context.make_array(sig.args[0])(context, builder, args[0]).data
+        return builder.load(builder.gep(data, [builder.sext(args[1], ir.IntType(64))], inbounds=True))
+
+    return arr.dtype(arr, k), codegen
+
+
+@njit(**_PIECE)
+def texel_index32(offset, width, i, j):
+    """``texel_index`` as an int32: every texel index fits (MAX_SIZE 16384 with its pyramid is 358 M texels)."""
+    return np.int32(offset + j * width + i)
+
+
 def texel_packed(texels, k):
-    """Texel k as packed RGBA8 (only RGBA8 textures are sampled packed)."""
+    """Texel k (an int32 from ``texel_index32``) as packed RGBA8 (only RGBA8 textures are sampled packed)."""
     return np.uint32(texels[k])
 
 
@@ -581,6 +606,8 @@ def texel_packed(texels, k):
 def _texel_packed_jit(texels, k):
     if texels.ndim != 1:
         return lambda texels, k: np.uint32(0)  # never called: packed_fixed is False
+    if texels.layout == "C":
+        return lambda texels, k: np.uint32(_load_sext(texels, np.int32(k)))
     return lambda texels, k: np.uint32(texels[k])
 
 
@@ -590,13 +617,16 @@ def lerp_packed(p0, p1, w):
 
     As (p0 (256 - w) + p1 w + 128) >> 8, which is llvmpipe's
     p0 + (((p1 - p0) w + 128) >> 8); each 16-bit field holds at most
-    255 * 256 + 128, so channels never carry into each other.
+    255 * 256 + 128, so channels never carry into each other, and each sum
+    fits 32 bits.  Numba computes uint32 arithmetic in 64 bits; the sums are
+    truncated to 32 before the shift so that LLVM keeps the vectorised lerps
+    in 32-bit lanes (in 64-bit ones they took twice the instructions).
     """
     w = np.uint32(w)
-    iw = np.uint32(256) - w
-    rb = (((p0 & _LOW) * iw + (p1 & _LOW) * w + _ROUND) >> np.uint32(8)) & _LOW
-    ag = (((p0 >> np.uint32(8)) & _LOW) * iw + ((p1 >> np.uint32(8)) & _LOW) * w + _ROUND) & _HIGH
-    return rb | ag
+    iw = np.uint32(np.uint32(256) - w)
+    rb = np.uint32(np.uint32(p0 & _LOW) * iw + np.uint32(p1 & _LOW) * w + _ROUND)
+    ag = np.uint32(np.uint32((p0 >> np.uint32(8)) & _LOW) * iw + np.uint32((p1 >> np.uint32(8)) & _LOW) * w + _ROUND)
+    return np.uint32((np.uint32(rb >> np.uint32(8)) & _LOW) | (ag & _HIGH))
 
 
 @njit(**_PIECE)
@@ -604,9 +634,10 @@ def linear_fixed(s, size, mode):
     """(i0, i1, weight) of llvmpipe's fixed-point bilinear footprint: u = round(256 s size) - 128,
     i0 = u >> 8 and the weight u & 255, wrapped (REPEAT or CLAMP_TO_EDGE)."""
     s = reduce_coord(s, mode)
-    u = np.int32(np.rint(s * np.float32(np.int32(size) * np.int32(256)))) - np.int32(128)
-    i0 = u >> np.int32(8)
-    w = u & np.int32(255)
+    # int32 throughout (Numba widens int32 arithmetic to 64 bits, and the vectorised loop with it).
+    u = np.int32(np.int32(np.rint(s * np.float32(np.int32(size) * np.int32(256)))) - np.int32(128))
+    i0 = np.int32(u >> np.int32(8))
+    w = np.int32(u & np.int32(255))
     if mode == REPEAT:
         return wrap_repeat(i0, size), wrap_repeat(np.int32(i0 + 1), size), w
     return wrap_clamp_to_edge(i0, size), wrap_clamp_to_edge(np.int32(i0 + 1), size), w
@@ -618,14 +649,14 @@ def level_packed(texels, offset, width, height, s, t, linear, wrap_s, wrap_t):
     if linear:
         i0, i1, ws = linear_fixed(s, width, wrap_s)
         j0, j1, wt = linear_fixed(t, height, wrap_t)
-        p00 = texel_packed(texels, texel_index(offset, width, i0, j0))
-        p10 = texel_packed(texels, texel_index(offset, width, i1, j0))
-        p01 = texel_packed(texels, texel_index(offset, width, i0, j1))
-        p11 = texel_packed(texels, texel_index(offset, width, i1, j1))
+        p00 = texel_packed(texels, texel_index32(offset, width, i0, j0))
+        p10 = texel_packed(texels, texel_index32(offset, width, i1, j0))
+        p01 = texel_packed(texels, texel_index32(offset, width, i0, j1))
+        p11 = texel_packed(texels, texel_index32(offset, width, i1, j1))
         return lerp_packed(lerp_packed(p00, p10, ws), lerp_packed(p01, p11, ws), wt)
     i = nearest_index(s, width, wrap_s)
     j = nearest_index(t, height, wrap_t)
-    return texel_packed(texels, texel_index(offset, width, i, j))
+    return texel_packed(texels, texel_index32(offset, width, i, j))
 
 
 @njit(**_PIECE)
