@@ -23,23 +23,27 @@ from . import texture as T
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
                        POINTS, shade_points)
 from .shade import pack
-from .stack import stack_empty
+from .stack import borrowed, stack_empty
 
 BLOCK_PIXELS = BLOCK * BLOCK
 
 
-def _only_if(bit, fn):
+def _only_if(bit, fn, inline=False):
     """``fn`` called with the key when the literal key has ``bit``; otherwise nothing, not even typed.
 
     Numba types and compiles every branch of a function, also those a literal
     key makes dead, and compiles each callee once per key; a guard made by
     ``overload`` decides at typing time, so a variant without texturing never
     compiles the texture block (a third of a variant's compile time).
+    ``inline`` inlines the guard in LLVM (``fn`` must be ``forceinline`` too):
+    a jitted function increfs each array argument on entry and decrefs it on
+    return, an atomic operation apiece, and the texture block, called for
+    every 8x8 block, has thirteen.
     """
     def guard(key, *args):
         raise NotImplementedError("only callable from jitted code")
 
-    @overload(guard, jit_options=dict(error_model="numpy"), prefer_literal=True)
+    @overload(guard, jit_options=dict(error_model="numpy", forceinline=inline), prefer_literal=True)
     def _guard(key, *args):
         if isinstance(key, types.Literal) and not (key.literal_value & bit):
             def skip(key, *args):
@@ -324,7 +328,7 @@ def _environment(env, tex_alpha, tr, tg, tb, ta, fr, fg, fb, fa, env_color):
     return fr * tr, fg * tg, fb * tb, fa * ta  # MODULATE
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", forceinline=True)
 def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, material, model, cm,
                    texels, levels, tparams, env_color, tex_alpha):
     """Textured colour of the pixels that passed: texture coordinates, one level of detail per
@@ -337,6 +341,11 @@ def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, mat
     derivatives need all four, and a loop without a branch vectorises); the samplers take
     any coordinate, NaN and infinities included, to a texel inside the texture.
     """
+    # Views without a reference count: each call of a piece with an array would incref and decref it.
+    texels = borrowed(texels)
+    levels = borrowed(levels)
+    tparams = borrowed(tparams)
+    env_color = borrowed(env_color)
     min_filter = (key >> K.TEX_MIN_SHIFT) & 7
     mag_filter = 1 if key & K.TEX_MAG_LINEAR else 0
     wrap_s = (key >> K.TEX_WRAP_S_SHIFT) & 3
@@ -518,7 +527,7 @@ def _gather_attributes(attrs, v0, v1, v2, off, out):
         out[2, c] = attrs[v2, off + c] - a
 
 
-_texture_stage = _only_if(K.TEXTURE, _texture_block)
+_texture_stage = _only_if(K.TEXTURE, _texture_block, inline=True)
 
 from .multisample import multisample_triangle  # noqa: E402  (multisample builds on the pieces above)
 

@@ -8,6 +8,8 @@ has no stack arrays; ``stack_empty(64, np.float32)`` makes one: an ``alloca``
 in the function's entry block (so a loop calling it allocates nothing),
 wrapped as a 1-D C-contiguous array that lives until the function returns.
 The size must be a literal integer; the array must not be returned.
+``borrowed(a)`` is the same idea for an argument: a view of ``a`` without a
+reference count, which the pieces of a kernel can be passed for free.
 """
 
 import numpy as np
@@ -55,3 +57,37 @@ def _stack_empty(count, dtype):
         return carray(_alloca(n, dtype), n)
 
     return impl
+
+
+@intrinsic
+def _without_meminfo(typingctx, arr):
+    if not isinstance(arr, types.Array):
+        return None
+
+    def codegen(context, builder, sig, args):
+        ary = context.make_array(sig.args[0])(context, builder, value=args[0])
+        out = context.make_array(sig.return_type)(context, builder, value=ary._getvalue())
+        out.meminfo = context.get_constant_null(types.MemInfoPointer(sig.args[0].dtype))
+        return out._getvalue()
+
+    return arr(arr), codegen
+
+
+def borrowed(arr):
+    """A view of ``arr`` that holds no reference (a null meminfo), for a kernel's inner pieces;
+    outside jitted code, ``arr`` itself.
+
+    Numba increfs and decrefs an array for each jitted function it is passed
+    to, an atomic operation each, and after LLVM's inlining many of the pairs
+    stay (Numba's reference-count pruning gives up in a large function); on a
+    null meminfo they return at once.  Only for arrays that outlive every use
+    of the view: a kernel's arguments, used inside the call, never stored.
+    """
+    return arr
+
+
+@overload(borrowed, jit_options=dict(forceinline=True))
+def _borrowed(arr):
+    if isinstance(arr, types.Array):
+        return lambda arr: _without_meminfo(arr)
+    return None
