@@ -51,9 +51,16 @@ def main(argv=None):
         pos, idx, colors, placements = prepared
         n = idx.size
 
+        queued = [0]
+
         def drop_queue():
-            if len(ctx._segments) >= a.count:
+            # A frame's worth of draws dropped as a flush would, without drawing them (repeated
+            # draws of one mesh join one run: count the draws, not the segments).
+            queued[0] += 1
+            if queued[0] >= a.count:
                 ctx._segments.clear()
+                ctx._run = None
+                queued[0] = 0
 
         def push_pop():
             gl.glPushMatrix()
@@ -83,6 +90,7 @@ def main(argv=None):
         def loop():
             cubes()
             ctx._segments.clear()
+            ctx._run = None
 
         rows.append(("one cube: the five calls", _per_call(loop, 3) / len(placements)))
 
