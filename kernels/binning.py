@@ -29,11 +29,11 @@ def chunk_start(triangles, chunks, c):
 
 
 @njit(forceinline=True, error_model="numpy")
-def count_tiles(bx0, by0, bx1, by1, tiles_x, counts):
-    """One more row in each tile that the pixel box (inclusive) touches."""
+def count_tiles(bx0, by0, bx1, by1, tiles_x, counts, rows):
+    """``rows`` (0 or 1) more rows in each tile that the pixel box (inclusive) touches."""
     for ty in range(by0 >> TILE_SHIFT, (by1 >> TILE_SHIFT) + 1):
         for tx in range(bx0 >> TILE_SHIFT, (bx1 >> TILE_SHIFT) + 1):
-            counts[ty * tiles_x + tx] += 1
+            counts[ty * tiles_x + tx] += rows
 
 
 @njit(error_model="numpy")

@@ -103,20 +103,49 @@ COVER_TEST_PIXELS = 4
 
 
 @njit(forceinline=True, error_model="numpy")
+def _select(mask, if_set, if_clear):
+    """``if_set`` where ``mask`` is all ones, ``if_clear`` where it is 0: a choice LLVM cannot turn into a branch."""
+    return (if_set & mask) | (if_clear & ~mask)
+
+
+@njit(forceinline=True, error_model="numpy")
 def _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1):
-    """Whether a pixel centre of the box is inside all three edges (``_edge_coefficients``).
+    """Whether a pixel centre of the box (at most ``COVER_TEST_PIXELS``) is inside all three edges.
 
     The raster kernel's own test (kernels.raster: all three edges >= 0 at
     the centre, in exact integers), so a triangle that fails here would
-    have drawn nothing.
+    have drawn nothing.  Without a branch: such a box is a row or a column
+    of up to four pixels or a 2x2 square, so from its corner pixel, with
+    the edge's steps sx = 256 A, sy = 256 B per pixel, its other pixels are
+    s1, s2 and s1 + s2 away, where s1 = sx (a row or the square) or sy (a
+    column) and s2 = sy (the square) or 2 s1; pixels past the box's last
+    count as outside.  A centre is inside where the OR of its three edge
+    values is >= 0, so some centre is where the AND of the four ORs is.
+    It replaces a loop over the box with an early exit, whose branches went
+    either way with no pattern a predictor finds (1M torus at 1920x1080:
+    73 % of the triangles have such boxes, 28 % of those cover no centre).
     """
-    for py in range(by0, by1 + 1):
-        for px in range(bx0, bx1 + 1):
-            x = px << SUBPIXEL_BITS
-            y = py << SUBPIXEL_BITS
-            if ((a0 * x + b0 * y + c0) | (a1 * x + b1 * y + c1) | (a2 * x + b2 * y + c2)) >= 0:
-                return True
-    return False
+    w = bx1 - bx0 + 1
+    h = by1 - by0 + 1
+    square = -np.int64((w == 2) & (h == 2))
+    along_x = -np.int64(h == 1) | square
+    last = w * h - 1
+    x = bx0 << SUBPIXEL_BITS
+    y = by0 << SUBPIXEL_BITS
+    e0 = a0 * x + b0 * y + c0
+    e1 = a1 * x + b1 * y + c1
+    e2 = a2 * x + b2 * y + c2
+    s10 = _select(along_x, a0 << SUBPIXEL_BITS, b0 << SUBPIXEL_BITS)
+    s11 = _select(along_x, a1 << SUBPIXEL_BITS, b1 << SUBPIXEL_BITS)
+    s12 = _select(along_x, a2 << SUBPIXEL_BITS, b2 << SUBPIXEL_BITS)
+    s20 = _select(square, b0 << SUBPIXEL_BITS, s10 << 1)
+    s21 = _select(square, b1 << SUBPIXEL_BITS, s11 << 1)
+    s22 = _select(square, b2 << SUBPIXEL_BITS, s12 << 1)
+    p0 = e0 | e1 | e2
+    p1 = (e0 + s10) | (e1 + s11) | (e2 + s12) | -np.int64(last < 1)
+    p2 = (e0 + s20) | (e1 + s21) | (e2 + s22) | -np.int64(last < 2)
+    p3 = (e0 + s10 + s20) | (e1 + s11 + s21) | (e2 + s12 + s22) | -np.int64(last < 3)
+    return (p0 & p1 & p2 & p3) >= 0
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -196,15 +225,17 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
         a0, b0, c0 = _edge_coefficients(x1, y1, x2, y2)  # opposite vertex 0: lambda_0
         a1, b1, c1 = _edge_coefficients(x2, y2, x0, y0)  # opposite vertex 1: lambda_1
         a2, b2, c2 = _edge_coefficients(x0, y0, x1, y1)  # opposite vertex 2: lambda_2
-        if reach == 0 and (bx1 - bx0 + 1) * (by1 - by0 + 1) <= COVER_TEST_PIXELS:
-            if not _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1):
-                continue
+        # A small box whose centres the triangle misses gets no row, but without a branch: the
+        # row is written anyway and r advances only if kept.  A branch here was mispredicted
+        # often enough to cost more than writing the row (docs/benchmarks.md, session 5).
+        keep = np.int64((reach != 0) | ((bx1 - bx0 + 1) * (by1 - by0 + 1) > COVER_TEST_PIXELS)
+                        | _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1))
         front[r] = is_front
         bbox[r, 0] = bx0
         bbox[r, 1] = by0
         bbox[r, 2] = bx1
         bbox[r, 3] = by1
-        count_tiles(bx0, by0, bx1, by1, tiles_x, counts)
+        count_tiles(bx0, by0, bx1, by1, tiles_x, counts, keep)
         verts[r, 0] = i0
         verts[r, 1] = i1
         verts[r, 2] = i2
@@ -232,7 +263,7 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
             width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
             off = width if (two_side and not is_front) else 0
             flat_color[r] = _flat_color(attrs, provoking[t], off, width, secondary)
-        r += 1
+        r += keep
     return r
 
 
@@ -247,7 +278,7 @@ def setup(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_side, sec
     triangle's number on, in submission order, sets ``chunk_rows[c]`` to how
     many, and ``tile_counts[c, k]`` to how many of them touch tile k
     (``tiles_x`` tiles a row), which is all binning needs to place them.
-    Rows past a chunk's count are left as they were.
+    The row past a chunk's count may hold a rejected triangle's values.
 
     ``rect`` = (x0, y0, x1, y1) pixel bounds (inclusive-exclusive) of what may
     be drawn: framebuffer, viewport and scissor intersected.  ``reach`` (fixed
