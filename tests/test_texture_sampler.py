@@ -21,13 +21,17 @@ from raster.texture import Texture
 f32 = np.float32
 
 
-@njit(cache=True, error_model="numpy")
+# Not cached (no cache=True): Numba checks a cached function against its own file only,
+# so after an edit of kernels/texture.py a cached driver would go on testing the old code.
+
+
+@njit(error_model="numpy")
 def _lerp_many(p0, p1, w, out):
     for k in range(p0.shape[0]):
         out[k] = K.lerp_packed(p0[k], p1[k], w[k])
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _footprint_many(s, size, mode, out):
     for k in range(s.shape[0]):
         i0, i1, w = K.linear_fixed(s[k], np.int32(size), mode)
@@ -36,7 +40,7 @@ def _footprint_many(s, size, mode, out):
         out[k, 2] = w
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _both_many(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t, out):
     """Per point: the packed sample's four channels / 255, then the float sample's."""
     for k in range(s.shape[0]):
@@ -54,7 +58,7 @@ def _both_many(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s
         out[k, 7] = a
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _packed_fixed(texels, wrap_s, wrap_t):
     return K.packed_fixed(texels, wrap_s, wrap_t)
 

@@ -46,15 +46,17 @@ f32 = np.float32
 
 # ---------------------------------------------------------------------------
 # Jitted drivers: each runs one kernel piece over arrays of inputs.
+# Not cached (no cache=True): Numba checks a cached function against its own file only,
+# so after an edit of kernels/texture.py a cached driver would go on testing the old code.
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _wrap_many(i, size, mode, out):
     for k in range(i.shape[0]):
         out[k] = K.wrap(np.int32(i[k]), np.int32(size), mode)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _level_many(texels, levels, params, level, s, t, linear, wrap_s, wrap_t, out):
     for k in range(s.shape[0]):
         r, g, b, a = K.sample_level(texels, levels, params, level, s[k], t[k], linear, wrap_s, wrap_t)
@@ -64,7 +66,7 @@ def _level_many(texels, levels, params, level, s, t, linear, wrap_s, wrap_t, out
         out[k, 3] = a
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _sample_many(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap_s, wrap_t, out):
     for k in range(s.shape[0]):
         r, g, b, a = K.sample(texels, levels, params, s[k], t[k], lam[k], min_filter, mag_filter, wrap_s, wrap_t)
@@ -74,7 +76,7 @@ def _sample_many(texels, levels, params, s, t, lam, min_filter, mag_filter, wrap
         out[k, 3] = a
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _lods(quads, params, approx, out):
     """quads: (n, 6) s00, t00, s10, t10, s01, t01."""
     for k in range(quads.shape[0]):
@@ -82,7 +84,7 @@ def _lods(quads, params, approx, out):
         out[k] = K.quad_lod(q[0], q[1], q[2], q[3], q[4], q[5], params, approx)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _scalars(x, params, out):
     """Per x: fast_log2, lod_from_rho2 exact, lod with dudx = x, dvdy = x."""
     for k in range(x.shape[0]):
@@ -91,7 +93,7 @@ def _scalars(x, params, out):
         out[k, 2] = K.lod(x[k], f32(0.0), f32(0.0), x[k], params)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(error_model="numpy")
 def _levels(lam, base, q, min_filter, mag_filter, params, out):
     for k in range(lam.shape[0]):
         out[k, 0] = K.level_nearest(lam[k], np.int32(base), np.int32(q))
