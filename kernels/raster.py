@@ -23,9 +23,10 @@ from . import texture as T
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
                        POINTS, shade_points)
 from .shade import pack
-from .stack import borrowed, stack_empty
+from .stack import borrowed, stack_empty, stack_empty_2d
 
 BLOCK_PIXELS = BLOCK * BLOCK
+ATTR_COLUMNS = 11  # the most attributes a vertex side has (raster.pipeline: Phong with colour material)
 
 
 def _only_if(bit, fn, inline=False):
@@ -510,17 +511,97 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
                 ctile[p] = _color_at(key, attr, v1, v2, flat)
 
 
+# A stamp is two rows of a block: 16 pixels, contiguous in the tile (kernels.layout), one
+# 512-bit vector of colours or depths.
+STAMP_ROWS = 2
+STAMP = STAMP_ROWS * BLOCK
+
+
+@njit(forceinline=True, error_model="numpy")
+def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                  za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat):
+    """A small triangle drawn in 2x8 stamps: each pixel of its box in vector lanes, without a branch.
+
+    The arithmetic of a pixel is the block path's (``_cover_block``,
+    ``_color_block``), operation for operation: edges exact in float64 from
+    the block's corner, depth and barycentrics as float32 planes from it,
+    so a triangle gives the same bits whichever path draws it.  A stamp's 16
+    lanes are tested, depth-tested, coloured and written back with selects.
+    """
+    func = (key >> K.DEPTH_FUNC_SHIFT) & 7
+    fa0 = np.float64(a0)
+    fa1 = np.float64(a1)
+    fa2 = np.float64(a2)
+    fb0 = np.float64(b0)
+    fb1 = np.float64(b1)
+    fb2 = np.float64(b2)
+    zx = np.float32(za)
+    zy = np.float32(zb)
+    l1x = np.float32(la1)
+    l1y = np.float32(lb1)
+    l2x = np.float32(la2)
+    l2y = np.float32(lb2)
+    for by in range(y0 // BLOCK, y1 // BLOCK + 1):
+        py = oy + by * BLOCK
+        for bx in range(x0 // BLOCK, x1 // BLOCK + 1):
+            px = ox + bx * BLOCK
+            lo_x = x0 - bx * BLOCK
+            hi_x = x1 - bx * BLOCK
+            lo_y = y0 - by * BLOCK
+            hi_y = y1 - by * BLOCK
+            fe0 = np.float64(a0 * px + b0 * py + c0)
+            fe1 = np.float64(a1 * px + b1 * py + c1)
+            fe2 = np.float64(a2 * px + b2 * py + c2)
+            z0 = np.float32(za * px + zb * py + zc)
+            l10 = np.float32(la1 * px + lb1 * py + lc1)
+            l20 = np.float32(la2 * px + lb2 * py + lc2)
+            base = (by * BLOCKS_PER_TILE + bx) * BLOCK_PIXELS
+            for sy in range(max(lo_y, 0) // STAMP_ROWS, min(hi_y, BLOCK - 1) // STAMP_ROWS + 1):
+                off = base + sy * STAMP
+                cst = ctile[off:off + STAMP]
+                dst = dtile[off:off + STAMP]
+                for k in range(STAMP):
+                    i = k & (BLOCK - 1)
+                    j = sy * STAMP_ROWS + (k >> 3)
+                    fi = np.float32(i)
+                    fj = np.float32(j)
+                    di = np.float64(i)
+                    dj = np.float64(j)
+                    inside = ((fe0 + fa0 * di + fb0 * dj >= 0.0) & (fe1 + fa1 * di + fb1 * dj >= 0.0)
+                              & (fe2 + fa2 * di + fb2 * dj >= 0.0))
+                    inside = inside & (di >= lo_x) & (di <= hi_x) & (dj >= lo_y) & (dj <= hi_y)
+                    z = min(max(z0 + zx * fi + zy * fj, np.float32(0.0)), np.float32(1.0))
+                    stored = dst[k]
+                    ok = inside & depth_pass(func, z, stored) if key & K.DEPTH_TEST else inside
+                    if key & K.DEPTH_WRITE:
+                        dst[k] = z if ok else stored
+                    v1 = np.float32(0.0)
+                    v2 = np.float32(0.0)
+                    if key & K.INTERP_COLOR:
+                        v1 = l10 + l1x * fi + l1y * fj
+                        v2 = l20 + l2x * fi + l2y * fj
+                        if key & K.PERSPECTIVE:
+                            v1, v2 = _perspective(v1, v2, q0, dq1, dq2, q1, q2)
+                    c = _color_at(key, attr, v1, v2, flat)
+                    cst[k] = c if ok else cst[k]
+
+
 # Boxes up to this many pixels take the pixel-by-pixel path.  A dense mesh's triangles cover a
 # few pixels each: the 8x8 blocks around one of a 30-pixel box evaluate about 180 (100k torus at
 # 1920x1080, one thread: 31.3 ms of raster at 16 pixels, 23.8 ms at 128, 23.6 at 256; the 1k
 # torus, whose boxes are larger, 1.47 ms at 16, 1.48 at 128, 1.65 at 256).
 SMALL_TRIANGLE_PIXELS = 128
+# Boxes of more pixels than this (and up to SMALL_TRIANGLE_PIXELS) take the stamps unless lit per pixel:
+# raster kernel alone, one thread, least of 30-40, alternated with the pixel-by-pixel path in one process:
+# 100k torus at 1920x1080 0.80-0.83 of its time with 8, 0.83-0.84 with 4, 0.82-0.84 with 16; the 1M
+# torus (boxes of 4 pixels) 0.97 with 8, 1.02-1.04 with 4.
+STAMP_PIXELS = 8
 
 
 @njit(forceinline=True, error_model="numpy")
-def _gather_attributes(attrs, v0, v1, v2, off, out):
-    """One side's attributes of a triangle: the value at vertex 0 and the differences to 1 and 2."""
-    for c in range(out.shape[1]):
+def _gather_attributes(attrs, v0, v1, v2, off, count, out):
+    """One side's ``count`` attributes of a triangle: the value at vertex 0 and the differences to 1 and 2."""
+    for c in range(count):
         a = attrs[v0, off + c]
         out[0, c] = a
         out[1, c] = attrs[v1, off + c] - a
@@ -539,12 +620,13 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                  flat_color, front, pos_window, attrs, width, two_side, lights, material, model, cm,
                  tex_col, texels, levels, tparams, env_color, tex_alpha, clear_bits, clear_color, clear_depth,
                  color, depth):
+    width = min(width, ATTR_COLUMNS)  # the stack's attribute rows (rasterize refuses more)
     for n_tile in prange(tiles.shape[0]):
         tile = tiles[n_tile]
         ty = tile // tiles_x
         tx = tile - ty * tiles_x
-        ctile = color[ty, tx]
-        dtile = depth[ty, tx]
+        ctile = borrowed(color[ty, tx])
+        dtile = borrowed(depth[ty, tx])
         # A pending clear (raster.framebuffer.take_clear), applied while the tile is in cache.
         if clear_bits & 1:
             ctile[:] = clear_color
@@ -554,19 +636,23 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             continue
         ox = tx * TILE
         oy = ty * TILE
-        # Per-thread scratch, allocated once per tile, never per block.
-        mask = np.empty(BLOCK_PIXELS, dtype=np.bool_)
-        w1 = np.empty(BLOCK_PIXELS, dtype=np.float32)
-        w2 = np.empty(BLOCK_PIXELS, dtype=np.float32)
-        attr_t = np.zeros((3, width), dtype=np.float32)
-        queue = np.zeros(2, dtype=np.int64)
-        qpix = np.empty(POINTS, dtype=np.int64)
-        pts = np.empty(POINT_BUFFER)
-        col = np.empty(COLOR_BUFFER)
-        lit = np.empty(OUT_BUFFER)
-        pe = np.empty(PE_WIDTH)
-        pf = np.empty(PF_WIDTH, dtype=np.float32)
-        tex = np.zeros((3, 3), dtype=np.float32)
+        # Per-thread scratch on the stack (kernels.stack: allocated once per thread, in the
+        # entry block, with no reference count to pass to the pieces).
+        mask = stack_empty(BLOCK_PIXELS, np.bool_)
+        w1 = stack_empty(BLOCK_PIXELS, np.float32)
+        w2 = stack_empty(BLOCK_PIXELS, np.float32)
+        attr_t = stack_empty_2d(3, ATTR_COLUMNS, np.float32)
+        attr_t[:] = 0.0
+        queue = stack_empty(2, np.int64)
+        queue[:] = 0
+        qpix = stack_empty(POINTS, np.int64)
+        pts = stack_empty(POINT_BUFFER, np.float64)
+        col = stack_empty(COLOR_BUFFER, np.float64)
+        lit = stack_empty(OUT_BUFFER, np.float64)
+        pe = stack_empty(PE_WIDTH, np.float64)
+        pf = stack_empty(PF_WIDTH, np.float32)
+        tex = stack_empty_2d(3, 3, np.float32)
+        tex[:] = 0.0
         for n in range(tile_start[tile], tile_start[tile + 1]):
             t = tile_tris[n]
             x0 = max(bbox[t, 0] - ox, 0)
@@ -593,9 +679,9 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             side = 1 if (two_side and not front[t]) else 0
             if key & (K.INTERP_COLOR | K.PHONG):
                 # Gouraud attributes are per side in attrs; Phong's are shared and the side is per pixel.
-                _gather_attributes(attrs, v0, v1, v2, side * width if not (key & K.PHONG) else 0, attr_t)
+                _gather_attributes(attrs, v0, v1, v2, side * width if not (key & K.PHONG) else 0, width, attr_t)
             if key & K.TEXTURE:
-                _gather_attributes(attrs, v0, v1, v2, tex_col, tex)
+                _gather_attributes(attrs, v0, v1, v2, tex_col, 3, tex)
             q0 = np.float32(1.0)
             q1 = np.float32(1.0)
             q2 = np.float32(1.0)
@@ -621,10 +707,20 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                                    side, lights, material, model, cm, pts, col, lit, texels, levels, tparams,
                                    env_color, tex_alpha, w1, w2, pe, pf)
                 continue
-            if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
-                _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
-                                za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
-                                side, lights, material, model, cm, queue, qpix, pts, col)
+            # The paths: pixel by pixel for a triangle of a few pixels (its whole box, so that the
+            # choice does not depend on where the tiles cut it: this path rounds depth otherwise), and
+            # for every small Phong triangle; 2x8 stamps for the other small ones; 8x8 blocks for the
+            # rest, and for every textured triangle.  Stamps and blocks give the same bits.
+            box = (x1 - x0 + 1) * (y1 - y0 + 1)
+            if not (key & K.TEXTURE) and box <= SMALL_TRIANGLE_PIXELS:
+                whole = (bbox[t, 2] - bbox[t, 0] + 1) * (bbox[t, 3] - bbox[t, 1] + 1)
+                if key & K.PHONG or whole <= STAMP_PIXELS:
+                    _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                                    za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
+                                    side, lights, material, model, cm, queue, qpix, pts, col)
+                else:
+                    _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                                  za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat)
                 continue
             # An edge's largest and smallest values over a block are at the corners its gradient
             # points to and away from.
@@ -707,6 +803,7 @@ def _entry(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge_c, zp
 
 
 _variants = {}
+ARG_WIDTH = 13  # where ``width`` is among rasterize's arguments after ``tiles``
 
 
 def _balanced(tiles):
@@ -732,6 +829,9 @@ def rasterize(key, tiles, *args):
     it, and later calls go straight to that variant's compiled entry point.
     The arguments' types never change (``raster.pipeline`` fixes them).
     """
+    width = args[ARG_WIDTH]
+    if not 0 <= width <= ATTR_COLUMNS:
+        raise ValueError(f"width must be 0..{ATTR_COLUMNS} attributes per vertex side, got {width}")
     tiles = _balanced(tiles)
     fn = _variants.get(key)
     if fn is not None:

@@ -59,6 +59,24 @@ def _stack_empty(count, dtype):
     return impl
 
 
+def stack_empty_2d(rows, cols, dtype):
+    """An uninitialised (rows, cols) C-contiguous array of ``dtype`` on the stack (``stack_empty``)."""
+    return np.empty((rows, cols), dtype=dtype)
+
+
+@overload(stack_empty_2d, prefer_literal=True, jit_options=dict(forceinline=True))
+def _stack_empty_2d(rows, cols, dtype):
+    if not (isinstance(rows, types.IntegerLiteral) and isinstance(cols, types.IntegerLiteral)):
+        return None
+    shape = (rows.literal_value, cols.literal_value)
+    n = shape[0] * shape[1]
+
+    def impl(rows, cols, dtype):
+        return carray(_alloca(n, dtype), shape)
+
+    return impl
+
+
 @intrinsic
 def _without_meminfo(typingctx, arr):
     if not isinstance(arr, types.Array):
