@@ -188,8 +188,9 @@ def _mesa(name_or_spec, driver="llvmpipe"):
 # (1) Conformance with Mesa
 
 # raster against llvmpipe on CASES at 128x128 (tests/data/texture_tolerance.md): every scene within
-# 1 LSB but for at most 3 pixels (texel and LOD boundaries of the minified scenes, at most 4 LSB off).
-# Twice that, still well below what softpipe differs by on any minified scene (hundreds of pixels).
+# 1 LSB (regenerated in session 5: no pixel off by more; before the attributes followed the unsnapped
+# vertices, at most 3 pixels at texel and LOD boundaries of the minified scenes, at most 4 LSB off).
+# Six pixels allowed, still well below what softpipe differs by on any minified scene (hundreds of pixels).
 TEX = imagecmp.Tolerance(lsb=1, max_bad_pixels=6, shift=True, max_unexplained=6)
 
 # Known raster bug (see the report in tests/data/texture_tolerance.md): attributes are interpolated over
@@ -522,22 +523,15 @@ def write_report():
         "quad, Euclidean lengths, llvmpipe's fast_log2); against softpipe (largest component) only to the",
         "statistics above, `test_within_softpipe_statistics`.",
         "",
-        "## The xfailed scenes: attributes interpolated over the snapped triangle",
+        "## Fixed: attributes interpolated over the snapped triangle",
         "",
-        "`ground_nearest` and `ground_linear` (a receding plane minified without mipmaps) differ from",
-        "llvmpipe at 76 and 606 pixels, by up to 204 and 62 LSB, while softpipe and llvmpipe agree there",
-        "exactly, and llvmpipe matches exact bilinear sampling at the pixel centres (float64, the ray through",
-        "each centre hitting the plane) within 1 LSB at every one of the 8546 pixels (and exact nearest sampling, for ground_nearest,",
-        "at every pixel; raster misses it at 76). Fitting a per-pixel",
-        "shift of (u, v) to raster's colours explains them to 0.4 LSB: raster's texel coordinates are off by",
-        "a median 0.06 texel in v, up to 0.3 texel at v = 1359 texels, growing with texels per pixel and",
-        "independent of the tessellation (1 to 64 cells a side: 502 to 735 bad pixels). The cause: raster",
-        "takes the barycentrics that interpolate colours and texture coordinates from the fixed-point edge",
-        "functions of the vertices *snapped* to 1/256 pixel (kernels/raster.py: `pf[PF_L1] = e1 * ia`,",
-        "`a1 * ia`, `b1 * ia`), so attributes live on a triangle moved by up to 1/512 pixel per vertex; the",
-        "depth plane already uses the unsnapped positions, as llvmpipe does for every attribute. Where a",
-        "pixel spans tens of texels that shift is a large fraction of a texel; with mipmaps the coarser",
-        "level hides it (those scenes match within 1 LSB).",
+        "`ground_nearest` and `ground_linear` (a receding plane minified without mipmaps) were xfailed:",
+        "raster took the barycentrics that interpolate colours and texture coordinates from the",
+        "fixed-point edge functions of the vertices *snapped* to 1/256 pixel, so attributes lived on a",
+        "triangle moved by up to 1/512 pixel per vertex, and where a pixel spans tens of texels that shift",
+        "was up to 0.3 texel (76 and 606 pixels off llvmpipe, by up to 204 and 62 LSB).  Attributes now",
+        "follow the unsnapped vertices, as llvmpipe's do (kernels/raster.py `_bary_planes`), and both",
+        "scenes are held to `TEX` with the rest (`XFAIL` is empty).",
     ]
     REPORT.write_text("\n".join(lines) + "\n")
     print(REPORT.read_text())
