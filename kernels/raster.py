@@ -471,10 +471,10 @@ def _pixel_offset(x, y):
 def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
                     side, lights, material, model, cm, queue, qpix, pts, col):
-    """A triangle whose box is a few pixels: visit just those pixels, one by one.
+    """A triangle whose box is a few pixels (or a small Phong one): visit just those pixels, one by one.
 
-    Most triangles of a dense mesh cover a pixel or none; a whole 8x8 block
-    per triangle would cost far more than the triangle does.  A row ends
+    Most triangles of a dense mesh cover a pixel or none; a whole 8x8 block,
+    or even a stamp, per triangle would cost more than the triangle does.  A row ends
     where the triangle's span on it ends: a triangle is convex.
     """
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
@@ -586,10 +586,12 @@ def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1,
                     cst[k] = c if ok else cst[k]
 
 
-# Boxes up to this many pixels take the pixel-by-pixel path.  A dense mesh's triangles cover a
-# few pixels each: the 8x8 blocks around one of a 30-pixel box evaluate about 180 (100k torus at
+# Untextured boxes up to this many pixels take a small-triangle path (stamps or the pixel walk),
+# larger ones the 8x8 blocks.  A dense mesh's triangles cover a few pixels each: the blocks around
+# one of a 30-pixel box evaluate about 140 (chosen with the pixel walk alone, 100k torus at
 # 1920x1080, one thread: 31.3 ms of raster at 16 pixels, 23.8 ms at 128, 23.6 at 256; the 1k
-# torus, whose boxes are larger, 1.47 ms at 16, 1.48 at 128, 1.65 at 256).
+# torus, whose boxes are larger, 1.47 ms at 16, 1.48 at 128, 1.65 at 256; with the stamps, 256
+# was no better than 128).
 SMALL_TRIANGLE_PIXELS = 128
 # Boxes of more pixels than this (and up to SMALL_TRIANGLE_PIXELS) take the stamps unless lit per pixel:
 # raster kernel alone, one thread, least of 30-40, alternated with the pixel-by-pixel path in one process:
