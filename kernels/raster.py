@@ -22,6 +22,7 @@ from .layout import BLOCK, BLOCKS_PER_TILE, TILE
 from . import texture as T
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
                        POINTS, shade_points)
+from .prefetch import prefetch
 from .shade import pack
 from .stack import borrowed, stack_empty, stack_empty_2d
 
@@ -610,6 +611,39 @@ def _gather_attributes(attrs, v0, v1, v2, off, count, out):
         out[2, c] = attrs[v2, off + c] - a
 
 
+# How many entries of a tile's list ahead the raster loop asks for a triangle's row, and (half as
+# far) for its vertices' attributes, whose numbers are in the row (kernels.prefetch).
+PREFETCH_ROWS = 16
+PREFETCH_VERTICES = PREFETCH_ROWS // 2
+
+
+@njit(forceinline=True, error_model="numpy")
+def _prefetch_row(key, tile_tris, n, end, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color, front):
+    """Ask for the row of entry n of the tile's list (entries up to ``end``) before it is drawn."""
+    if n < end:
+        t = tile_tris[n]
+        prefetch(bbox, t)
+        prefetch(edge_ab, t)
+        prefetch(edge_c, t)
+        prefetch(zplane, t)
+        prefetch(inv_area, t)
+        prefetch(verts, t)
+        prefetch(flat_color, t)
+        prefetch(front, t)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _prefetch_vertices(key, tile_tris, n, end, verts, pos_window, attrs):
+    """Ask for what entry n's triangle reads of its vertices (its row was asked for earlier)."""
+    if n < end and key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE | K.PERSPECTIVE):
+        t = tile_tris[n]
+        for k in range(3):
+            v = verts[t, k]
+            prefetch(pos_window, v)
+            if key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE):
+                prefetch(attrs, v)
+
+
 _texture_stage = _only_if(K.TEXTURE, _texture_block, inline=True)
 
 from .multisample import multisample_triangle  # noqa: E402  (multisample builds on the pieces above)
@@ -655,7 +689,11 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         pf = stack_empty(PF_WIDTH, np.float32)
         tex = stack_empty_2d(3, 3, np.float32)
         tex[:] = 0.0
-        for n in range(tile_start[tile], tile_start[tile + 1]):
+        end = tile_start[tile + 1]
+        for n in range(tile_start[tile], end):
+            _prefetch_row(key, tile_tris, n + PREFETCH_ROWS, end, bbox, edge_ab, edge_c, zplane, inv_area, verts,
+                          flat_color, front)
+            _prefetch_vertices(key, tile_tris, n + PREFETCH_VERTICES, end, verts, pos_window, attrs)
             t = tile_tris[n]
             x0 = max(bbox[t, 0] - ox, 0)
             y0 = max(bbox[t, 1] - oy, 0)
