@@ -23,6 +23,7 @@ from numba import njit, prange
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, L_POS, MODEL_LOCAL_VIEWER, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX,
                        P_PY, P_PZ, POINT_BUFFER, POINTS, shade_points)
 from .setup import snap_to_fixed
+from .prefetch import prefetch
 from .stack import stack_empty
 
 LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
@@ -117,12 +118,21 @@ def _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i):
     xy_fixed[i, 1] = snap_to_fixed(pos_window[i, 1])
 
 
+# How far ahead the transform asks for the positions it reads (kernels.prefetch).  The read is
+# sequential, yet the hardware's prefetch left the loop waiting on it: 500k vertices, one thread,
+# 9.8-11.6 ms without, 8.2-8.4 ms with 16 to 64 ahead (docs/benchmarks.md, session 6).
+PREFETCH_VERTICES = 32
+
+
 @njit(cache=True, parallel=True, error_model="numpy")
 def transform(pos_object, eye_from_object, clip_from_eye, window, guard, pos_window, xy_fixed, codes):
     """``window`` is (x0, sx, y0, sy, z0, sz): x_w = x0 + sx * x_ndc, etc."""
     gx = guard[0]
     gy = guard[1]
-    for i in prange(pos_object.shape[0]):
+    n = pos_object.shape[0]
+    for i in prange(n):
+        if i + PREFETCH_VERTICES < n:
+            prefetch(pos_object, i + PREFETCH_VERTICES)
         x, y, z, w = _clip_position(pos_object, i, eye_from_object, clip_from_eye)
         codes[i] = outcode(x, y, z, w, gx, gy)
         _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i)
