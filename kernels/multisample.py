@@ -19,6 +19,7 @@ from numba import njit
 from . import key as K
 from .depth import depth_pass
 from .layout import BLOCK, BLOCK_PIXELS, BLOCKS_PER_TILE, TILE_PIXELS
+from .stack import borrowed, stack_empty, stack_empty_2d
 
 # Sample counts by the key's SAMPLES code (kernels.key): code 0 is single-sample rendering.
 COUNTS = (1, 4, 8, 16)
@@ -49,9 +50,15 @@ def _fixed_offsets(n: int) -> np.ndarray:
 OFFSETS = np.stack([_fixed_offsets(n) for n in COUNTS])  # (4, 16, 2) int64, indexed by code
 # How far (fixed-point units, per axis) a sample lies from its pixel centre at most: setup's box reach.
 REACH = tuple(int(np.abs(OFFSETS[code]).max()) for code in range(len(COUNTS)))
-# Boxes up to this many pixels take the pixel-by-pixel path (kernels.raster takes larger ones at one
-# sample; here each pixel tests all its samples, and larger boxes were not measured).
+# Untextured boxes up to this many pixels (of the tile's part of the widened box) are drawn with
+# the small-triangle arithmetic: per-sample depth and per-pixel barycentrics from float64 planes;
+# larger ones with the blocks' (float32 planes from each block's corner).  The boundary is where
+# the rounding changes, so moving it changes images by an LSB of depth here and there.
 SMALL_TRIANGLE_PIXELS = 16
+# Untextured, unlit-per-pixel boxes up to this many pixels are drawn in stamps (_sample_stamps), with
+# the arithmetic their size calls for; Phong boxes up to SMALL_TRIANGLE_PIXELS pixel by pixel;
+# the rest in 8x8 blocks.
+STAMP_TRIANGLE_PIXELS = 128
 
 
 def code_of(samples: int) -> int:
@@ -160,6 +167,106 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
                     ctile[s * TILE_PIXELS + p] = color
 
 
+# A stamp is two rows of a block, 16 pixels contiguous in each sample's plane (kernels.raster's
+# stamps): its pixels are vector lanes, and each sample is one pass over them.
+STAMP_ROWS = 2
+STAMP = STAMP_ROWS * BLOCK
+
+
+@njit(forceinline=True, error_model="numpy")
+def _sample_stamps(key, exact, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                   za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat, cst):
+    """A small untextured triangle in 2x8 stamps: a stamp's colours once, then each sample's coverage,
+    depth test and writes over its 16 pixels in vector lanes, with selects instead of branches.
+
+    ``exact`` (a constant at each call) picks the arithmetic that gives the other paths' bits: that
+    of ``_small_triangle`` (each sample's depth and each pixel's barycentrics from the float64
+    planes at that point, rounded once) or that of the blocks (``_cover_samples``,
+    ``_centre_barycentrics``: float32 planes stepped from the block's corner).  Edge values are exact
+    either way (integers below 2**51 in float64).  The colour is computed at every pixel centre of
+    the stamp and written to the samples that passed, as the other paths write it.
+    """
+    func = (key >> K.DEPTH_FUNC_SHIFT) & 7
+    n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
+    offsets = _offsets(key)
+    fa0 = np.float64(a0)
+    fa1 = np.float64(a1)
+    fa2 = np.float64(a2)
+    fb0 = np.float64(b0)
+    fb1 = np.float64(b1)
+    fb2 = np.float64(b2)
+    zx = np.float32(za)
+    zy = np.float32(zb)
+    l1x = np.float32(la1)
+    l1y = np.float32(lb1)
+    l2x = np.float32(la2)
+    l2y = np.float32(lb2)
+    for by in range(y0 // BLOCK, y1 // BLOCK + 1):
+        py = oy + by * BLOCK
+        for bx in range(x0 // BLOCK, x1 // BLOCK + 1):
+            px = ox + bx * BLOCK
+            lo_x = x0 - bx * BLOCK
+            hi_x = x1 - bx * BLOCK
+            lo_y = y0 - by * BLOCK
+            hi_y = y1 - by * BLOCK
+            e0 = a0 * px + b0 * py + c0
+            e1 = a1 * px + b1 * py + c1
+            e2 = a2 * px + b2 * py + c2
+            fpx = np.float64(px)
+            fpy = np.float64(py)
+            l10 = np.float32(la1 * px + lb1 * py + lc1)
+            l20 = np.float32(la2 * px + lb2 * py + lc2)
+            base = (by * BLOCKS_PER_TILE + bx) * BLOCK_PIXELS
+            for sr in range(max(lo_y, 0) // STAMP_ROWS, min(hi_y, BLOCK - 1) // STAMP_ROWS + 1):
+                off = base + sr * STAMP
+                for k in range(STAMP):
+                    i = k & (BLOCK - 1)
+                    j = sr * STAMP_ROWS + (k >> 3)
+                    if exact:
+                        v1 = np.float32(la1 * (fpx + i) + lb1 * (fpy + j) + lc1)
+                        v2 = np.float32(la2 * (fpx + i) + lb2 * (fpy + j) + lc2)
+                    else:
+                        v1 = l10 + l1x * np.float32(i) + l1y * np.float32(j)
+                        v2 = l20 + l2x * np.float32(i) + l2y * np.float32(j)
+                    if key & K.PERSPECTIVE:
+                        v1, v2 = R._perspective(v1, v2, q0, dq1, dq2, q1, q2)
+                    cst[k] = R._color_at(key, attr, v1, v2, flat)
+                for s in range(n):
+                    sx = offsets[s, 0]
+                    sy = offsets[s, 1]
+                    # a0 = 256 A: an edge moves by A sx + B sy at a sample (sx, sy) in 1/256 pixel.
+                    fe0 = np.float64(e0 + (a0 >> 8) * sx + (b0 >> 8) * sy)
+                    fe1 = np.float64(e1 + (a1 >> 8) * sx + (b1 >> 8) * sy)
+                    fe2 = np.float64(e2 + (a2 >> 8) * sx + (b2 >> 8) * sy)
+                    fsx = fpx + sx / 256.0
+                    fsy = fpy + sy / 256.0
+                    z0 = np.float32(za * fsx + zb * fsy + zc)
+                    at = s * TILE_PIXELS + off
+                    cs = ctile[at:at + STAMP]
+                    ds = dtile[at:at + STAMP]
+                    for k in range(STAMP):
+                        i = k & (BLOCK - 1)
+                        j = sr * STAMP_ROWS + (k >> 3)
+                        di = np.float64(i)
+                        dj = np.float64(j)
+                        inside = ((fe0 + fa0 * di + fb0 * dj >= 0.0) & (fe1 + fa1 * di + fb1 * dj >= 0.0)
+                                  & (fe2 + fa2 * di + fb2 * dj >= 0.0))
+                        inside = inside & (di >= lo_x) & (di <= hi_x) & (dj >= lo_y) & (dj <= hi_y)
+                        if exact:
+                            z = np.float32(za * (fsx + di) + zb * (fsy + dj) + zc)
+                        else:
+                            z = z0 + zx * np.float32(i) + zy * np.float32(j)
+                        z = min(max(z, np.float32(0.0)), np.float32(1.0))
+                        stored = ds[k]
+                        ok = inside & depth_pass(func, z, stored) if key & K.DEPTH_TEST else inside
+                        if key & K.DEPTH_WRITE:
+                            ds[k] = z if ok else stored
+                        # A masked store: as a select (``cst[k] if ok else cs[k]``) the two loads
+                        # became one from a select of their addresses, which kept the loop scalar.
+                        if ok:
+                            cs[k] = cst[k]
+
+
 @njit(forceinline=True, error_model="numpy")
 def _cover_samples(key, dtile, base, px, py, e0, e1, e2, a0, b0, a1, b1, a2, b2, m, nn, za, zb, zc, pe, pf,
                    smask, live, anymask, w1, w2):
@@ -204,24 +311,19 @@ def _extremes(a, b, m, nn, i):
 
 
 @njit(cache=True, error_model="numpy")
-def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
-                         za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, tex, flat, side,
-                         lights, material, model, cm, pts, col, lit, texels, levels, tparams, env_color,
-                         tex_alpha, w1, w2, pe, pf):
-    """One triangle over one tile of a multisample buffer (the arguments are kernels.raster's locals)."""
-    if not (key & K.TEXTURE) and (x1 - x0 + 1) * (y1 - y0 + 1) <= SMALL_TRIANGLE_PIXELS:
-        _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
-                        za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
-                        side, lights, material, model, cm, pts, col, lit)
-        return
+def _sample_blocks(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2, za, zb, zc,
+                   la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, tex, flat, side, lights, material,
+                   model, cm, texels, levels, tparams, env_color, tex_alpha, w1, w2, pe, pf):
+    """A triangle in 8x8 blocks: each sample's coverage and depth over a block, then the block's colours."""
     n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
-    smask = np.empty((MAX_SAMPLES, BLOCK_PIXELS), dtype=np.bool_)
-    live = np.empty(MAX_SAMPLES, dtype=np.bool_)
-    anymask = np.empty(BLOCK_PIXELS, dtype=np.bool_)
-    shaded = np.empty(BLOCK_PIXELS, dtype=np.uint32)
+    # Scratch on the stack (kernels.stack): allocated on the heap, it cost a malloc and free each.
+    smask = stack_empty_2d(MAX_SAMPLES, BLOCK_PIXELS, np.bool_)
+    live = stack_empty(MAX_SAMPLES, np.bool_)
+    anymask = stack_empty(BLOCK_PIXELS, np.bool_)
+    shaded = stack_empty(BLOCK_PIXELS, np.uint32)
     # Each edge's largest and smallest step over a block, tested per sample in _cover_samples.
-    m = np.empty(3, dtype=np.int64)
-    nn = np.empty(3, dtype=np.int64)
+    m = stack_empty(3, np.int64)
+    nn = stack_empty(3, np.int64)
     _extremes(a0, b0, m, nn, 0)
     _extremes(a1, b1, m, nn, 1)
     _extremes(a2, b2, m, nn, 2)
@@ -272,9 +374,47 @@ def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, 
                 if not live[s]:
                     continue
                 at = s * TILE_PIXELS + base
+                cs = ctile[at:at + BLOCK_PIXELS]  # a slice: indexing ctile[at + k] made the stores a scatter
                 for k in range(BLOCK_PIXELS):
                     if smask[s, k]:
-                        ctile[at + k] = shaded[k]
+                        cs[k] = shaded[k]
+
+
+@njit(forceinline=True, error_model="numpy")
+def multisample_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                         za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, tex, flat, side,
+                         lights, material, model, cm, pts, col, lit, texels, levels, tparams, env_color,
+                         tex_alpha, w1, w2, pe, pf):
+    """One triangle over one tile of a multisample buffer (the arguments are kernels.raster's locals).
+
+    Three paths, by the box of the triangle's part in this tile: stamps for untextured boxes up to
+    STAMP_TRIANGLE_PIXELS (Phong ones up to SMALL_TRIANGLE_PIXELS pixel by pixel instead), 8x8
+    blocks for the rest.  The stamps round as the path that drew a box of that size before them
+    did (SMALL_TRIANGLE_PIXELS), so the images are those of the pixel walk and the blocks.
+    """
+    box = (x1 - x0 + 1) * (y1 - y0 + 1)
+    if not (key & K.TEXTURE) and box <= STAMP_TRIANGLE_PIXELS:
+        ctile = borrowed(ctile)
+        dtile = borrowed(dtile)
+        attr = borrowed(attr)
+        if key & K.PHONG:
+            if box <= SMALL_TRIANGLE_PIXELS:
+                _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                                za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
+                                side, lights, material, model, cm, pts, col, lit)
+                return
+        else:
+            cst = stack_empty(STAMP, np.uint32)
+            if box <= SMALL_TRIANGLE_PIXELS:
+                _sample_stamps(key, True, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
+                               za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat, cst)
+            else:
+                _sample_stamps(key, False, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2,
+                               c2, za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat, cst)
+            return
+    _sample_blocks(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2, za, zb, zc,
+                   la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, tex, flat, side, lights, material,
+                   model, cm, texels, levels, tparams, env_color, tex_alpha, w1, w2, pe, pf)
 
 
 from . import raster as R  # noqa: E402  (at the end: kernels.raster imports this module, and its pieces are used only when compiled)

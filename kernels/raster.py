@@ -648,7 +648,7 @@ _texture_stage = _only_if(K.TEXTURE, _texture_block, inline=True)
 
 from .multisample import multisample_triangle  # noqa: E402  (multisample builds on the pieces above)
 
-_multisample_stage = _only_if(K.SAMPLES_MASK, multisample_triangle)
+_multisample_stage = _only_if(K.SAMPLES_MASK, multisample_triangle, inline=True)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -742,10 +742,14 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             if key & (K.INTERP_COLOR | K.PHONG | K.TEXTURE):
                 la1, lb1, lc1, la2, lb2, lc2 = _bary_planes(pos_window, v0, v1, v2, a1, b1, c1, a2, b2, c2, ia)
             if key & K.SAMPLES_MASK:
+                # The arguments' arrays borrowed: this call is not inlined, and each array with a
+                # reference count cost an atomic incref and decref per triangle (a third of the
+                # 4-sample kernel's time on the 100k torus).
                 _multisample_stage(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                    za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, tex, flat,
-                                   side, lights, material, model, cm, pts, col, lit, texels, levels, tparams,
-                                   env_color, tex_alpha, w1, w2, pe, pf)
+                                   side, borrowed(lights), borrowed(material), borrowed(model), borrowed(cm), pts,
+                                   col, lit, borrowed(texels), borrowed(levels), borrowed(tparams),
+                                   borrowed(env_color), tex_alpha, w1, w2, pe, pf)
                 continue
             # The paths: pixel by pixel for a triangle of a few pixels (its whole box, so that the
             # choice does not depend on where the tiles cut it: this path rounds depth otherwise), and
