@@ -618,7 +618,7 @@ PREFETCH_VERTICES = PREFETCH_ROWS // 2
 
 
 @njit(forceinline=True, error_model="numpy")
-def _prefetch_row(key, tile_tris, n, end, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color, front):
+def _prefetch_row(tile_tris, n, end, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color, front):
     """Ask for the row of entry n of the tile's list (entries up to ``end``) before it is drawn."""
     if n < end:
         t = tile_tris[n]
@@ -691,8 +691,8 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         tex[:] = 0.0
         end = tile_start[tile + 1]
         for n in range(tile_start[tile], end):
-            _prefetch_row(key, tile_tris, n + PREFETCH_ROWS, end, bbox, edge_ab, edge_c, zplane, inv_area, verts,
-                          flat_color, front)
+            _prefetch_row(tile_tris, n + PREFETCH_ROWS, end, bbox, edge_ab, edge_c, zplane, inv_area, verts, flat_color,
+                          front)
             _prefetch_vertices(key, tile_tris, n + PREFETCH_VERTICES, end, verts, pos_window, attrs)
             t = tile_tris[n]
             x0 = max(bbox[t, 0] - ox, 0)

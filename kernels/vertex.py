@@ -22,8 +22,8 @@ from numba import njit, prange
 
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, L_POS, MODEL_LOCAL_VIEWER, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX,
                        P_PY, P_PZ, POINT_BUFFER, POINTS, shade_points)
-from .setup import snap_to_fixed
 from .prefetch import prefetch
+from .setup import snap_to_fixed
 from .stack import stack_empty
 
 LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
@@ -120,7 +120,7 @@ def _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i):
 
 # How far ahead the transform asks for the positions it reads (kernels.prefetch).  The read is
 # sequential, yet the hardware's prefetch left the loop waiting on it: 500k vertices, one thread,
-# 9.8-11.6 ms without, 8.2-8.4 ms with 16 to 64 ahead (docs/benchmarks.md, session 6).
+# 9.3-11.6 ms without, 8.0-8.4 ms with 16 to 64 ahead (docs/benchmarks.md, session 6).
 PREFETCH_VERTICES = 32
 PREFETCH_TRIANGLES = 32  # the same for classify's triangle list
 
