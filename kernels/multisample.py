@@ -219,6 +219,24 @@ def _sample_stamps(key, exact, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0,
             base = (by * BLOCKS_PER_TILE + bx) * BLOCK_PIXELS
             for sr in range(max(lo_y, 0) // STAMP_ROWS, min(hi_y, BLOCK - 1) // STAMP_ROWS + 1):
                 off = base + sr * STAMP
+                # Each edge's largest value over the stamp's part of the box: the samples that no
+                # pixel of it can hold are skipped, and the stamp if none is left.
+                i_lo = max(lo_x, 0)
+                i_hi = min(hi_x, BLOCK - 1)
+                j_lo = max(lo_y, sr * STAMP_ROWS)
+                j_hi = min(hi_y, sr * STAMP_ROWS + STAMP_ROWS - 1)
+                m0 = e0 + max(a0 * i_lo, a0 * i_hi) + max(b0 * j_lo, b0 * j_hi)
+                m1 = e1 + max(a1 * i_lo, a1 * i_hi) + max(b1 * j_lo, b1 * j_hi)
+                m2 = e2 + max(a2 * i_lo, a2 * i_hi) + max(b2 * j_lo, b2 * j_hi)
+                hit = 0
+                for s in range(n):
+                    sx = offsets[s, 0]
+                    sy = offsets[s, 1]
+                    if (m0 + (a0 >> 8) * sx + (b0 >> 8) * sy >= 0 and m1 + (a1 >> 8) * sx + (b1 >> 8) * sy >= 0
+                            and m2 + (a2 >> 8) * sx + (b2 >> 8) * sy >= 0):
+                        hit |= 1 << s
+                if hit == 0:
+                    continue
                 for k in range(STAMP):
                     i = k & (BLOCK - 1)
                     j = sr * STAMP_ROWS + (k >> 3)
@@ -232,6 +250,8 @@ def _sample_stamps(key, exact, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0,
                         v1, v2 = R._perspective(v1, v2, q0, dq1, dq2, q1, q2)
                     cst[k] = R._color_at(key, attr, v1, v2, flat)
                 for s in range(n):
+                    if not (hit >> s) & 1:
+                        continue
                     sx = offsets[s, 0]
                     sy = offsets[s, 1]
                     # a0 = 256 A: an edge moves by A sx + B sy at a sample (sx, sy) in 1/256 pixel.
