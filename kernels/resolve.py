@@ -41,26 +41,46 @@ def untile_f32(tiled, width, height):
     return out
 
 
-@njit(cache=True, parallel=True)
+@njit(forceinline=True, error_model="numpy")
+def _mean_packed(rb, ga, half, shift):
+    """Four channel sums, two to a word (red and blue in ``rb``, green and alpha in ``ga``), to their mean."""
+    m16 = np.uint32(0xFFFF)
+    r = ((rb & m16) + half) >> shift
+    b = ((rb >> np.uint32(16)) + half) >> shift
+    g = ((ga & m16) + half) >> shift
+    a = ((ga >> np.uint32(16)) + half) >> shift
+    return r | (g << np.uint32(8)) | (b << np.uint32(16)) | (a << np.uint32(24))
+
+
+@njit(cache=True, parallel=True, error_model="numpy")
 def _resolve_color(tiled, out):
-    """Mean of each pixel's samples, per 8-bit channel, rounded half up."""
+    """Mean of each pixel's samples, per 8-bit channel, rounded half up.
+
+    The channels are summed two to a 32-bit word (16 samples of 255 fit in 16 bits) and divided
+    by the sample count, a power of two, with a shift: a quarter of the operations of a sum per
+    channel and sample.
+    """
     height, width = out.shape
     samples = tiled.shape[2] // TILE_PIXELS
     half = np.uint32(samples // 2)
+    shift = np.uint32(0)
+    while (1 << shift) < samples:
+        shift += np.uint32(1)
+    low = np.uint32(0x00FF00FF)
     for y in prange(height):
         ty = y // TILE
         yy = y % TILE
-        for x in range(width):
-            tile = tiled[ty, x // TILE]
-            o = _offset(x % TILE, yy)
-            packed = np.uint32(0)
-            for c in range(4):
-                shift = np.uint32(8 * c)
-                total = np.uint32(0)
+        for tx in range(tiled.shape[1]):
+            tile = tiled[ty, tx]
+            for xx in range(min(TILE, width - tx * TILE)):
+                o = _offset(xx, yy)
+                rb = np.uint32(0)
+                ga = np.uint32(0)
                 for s in range(samples):
-                    total += (tile[s * TILE_PIXELS + o] >> shift) & np.uint32(255)
-                packed |= ((total + half) // np.uint32(samples)) << shift
-            out[y, x] = packed
+                    v = tile[s * TILE_PIXELS + o]
+                    rb += v & low
+                    ga += (v >> np.uint32(8)) & low
+                out[y, tx * TILE + xx] = _mean_packed(rb, ga, half, shift)
 
 
 @njit(cache=True, parallel=True)
