@@ -189,18 +189,8 @@ def _sample_stamps(key, exact, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0,
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
     n = COUNTS[(key >> K.SAMPLES_SHIFT) & 3]
     offsets = _offsets(key)
-    fa0 = np.float64(a0)
-    fa1 = np.float64(a1)
-    fa2 = np.float64(a2)
-    fb0 = np.float64(b0)
-    fb1 = np.float64(b1)
-    fb2 = np.float64(b2)
-    zx = np.float32(za)
-    zy = np.float32(zb)
-    l1x = np.float32(la1)
-    l1y = np.float32(lb1)
-    l2x = np.float32(la2)
-    l2y = np.float32(lb2)
+    fa0, fa1, fa2, fb0, fb1, fb2, zx, zy, l1x, l1y, l2x, l2y = R._stamp_steps(a0, a1, a2, b0, b1, b2, za, zb, la1, lb1,
+                                                                               la2, lb2)
     for by in range(y0 // BLOCK, y1 // BLOCK + 1):
         py = oy + by * BLOCK
         for bx in range(x0 // BLOCK, x1 // BLOCK + 1):

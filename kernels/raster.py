@@ -519,6 +519,17 @@ STAMP = STAMP_ROWS * BLOCK
 
 
 @njit(forceinline=True, error_model="numpy")
+def _stamp_steps(a0, a1, a2, b0, b1, b2, za, zb, la1, lb1, la2, lb2):
+    """A stamp's per-pixel steps: the edges' in float64 (exact), depth's and the barycentrics' in float32.
+
+    The blocks' types (``_cover_block``), shared by the stamps here and in
+    kernels.multisample so that every path steps a plane the same way.
+    """
+    return (np.float64(a0), np.float64(a1), np.float64(a2), np.float64(b0), np.float64(b1), np.float64(b2),
+            np.float32(za), np.float32(zb), np.float32(la1), np.float32(lb1), np.float32(la2), np.float32(lb2))
+
+
+@njit(forceinline=True, error_model="numpy")
 def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                   za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat):
     """A small triangle drawn in 2x8 stamps: each pixel of its box in vector lanes, without a branch.
@@ -530,18 +541,8 @@ def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1,
     lanes are tested, depth-tested, coloured and written back with selects.
     """
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
-    fa0 = np.float64(a0)
-    fa1 = np.float64(a1)
-    fa2 = np.float64(a2)
-    fb0 = np.float64(b0)
-    fb1 = np.float64(b1)
-    fb2 = np.float64(b2)
-    zx = np.float32(za)
-    zy = np.float32(zb)
-    l1x = np.float32(la1)
-    l1y = np.float32(lb1)
-    l2x = np.float32(la2)
-    l2y = np.float32(lb2)
+    fa0, fa1, fa2, fb0, fb1, fb2, zx, zy, l1x, l1y, l2x, l2y = _stamp_steps(a0, a1, a2, b0, b1, b2, za, zb, la1, lb1,
+                                                                             la2, lb2)
     for by in range(y0 // BLOCK, y1 // BLOCK + 1):
         py = oy + by * BLOCK
         for bx in range(x0 // BLOCK, x1 // BLOCK + 1):
