@@ -27,6 +27,8 @@ TEX_SEPARATE = 1 << 22  # with TEXTURE (Gouraud or flat): the specular colour is
 SAMPLES_SHIFT = 23  # two bits: kernels.multisample's sample-count code; 0 is one sample (none of its code)
 SAMPLES_MASK = 3 << SAMPLES_SHIFT
 SAMPLES_AT_CENTRE = 1 << 25  # with SAMPLES: every sample at the pixel centre (GL_MULTISAMPLE disabled)
+ONE_ALPHA = 1 << 26  # with INTERP_COLOR: a triangle's vertices share one alpha (lit without colour material
+#                      on the diffuse colour): vertex 0's is the fragment's, not interpolated
 
 TEX_ENVS = ("modulate", "replace", "decal", "blend")
 MODULATE, REPLACE, DECAL, BLEND = range(4)
@@ -57,6 +59,8 @@ def describe(key: int) -> str:
         parts.append(f"texture(min={(key >> TEX_MIN_SHIFT) & 7},mag={int(bool(key & TEX_MAG_LINEAR))},"
                      f"wrap={(key >> TEX_WRAP_S_SHIFT) & 3}{(key >> TEX_WRAP_T_SHIFT) & 3},"
                      f"{TEX_ENVS[(key >> TEX_ENV_SHIFT) & 3]})")
+    if key & ONE_ALPHA:
+        parts.append("one-alpha")
     if key & PERSPECTIVE:
         parts.append("perspective")
     if key & SAMPLES_MASK:

@@ -182,7 +182,8 @@ def _color_at(key, attr, v1, v2, flat):
             r += attr[0, 4] + v1 * attr[1, 4] + v2 * attr[2, 4]
             g += attr[0, 5] + v1 * attr[1, 5] + v2 * attr[2, 5]
             b += attr[0, 6] + v1 * attr[1, 6] + v2 * attr[2, 6]
-        return pack(r, g, b, attr[0, 3] + v1 * attr[1, 3] + v2 * attr[2, 3])
+        a = attr[0, 3] if key & K.ONE_ALPHA else attr[0, 3] + v1 * attr[1, 3] + v2 * attr[2, 3]
+        return pack(r, g, b, a)
     return flat
 
 
@@ -423,7 +424,7 @@ def _texture_block(key, cblock, mask, w1, w2, attr, tex, flat, side, lights, mat
             c_r = attr[0, 0] + v1 * attr[1, 0] + v2 * attr[2, 0]
             c_g = attr[0, 1] + v1 * attr[1, 1] + v2 * attr[2, 1]
             c_b = attr[0, 2] + v1 * attr[1, 2] + v2 * attr[2, 2]
-            c_a = attr[0, 3] + v1 * attr[1, 3] + v2 * attr[2, 3]
+            c_a = attr[0, 3] if key & K.ONE_ALPHA else attr[0, 3] + v1 * attr[1, 3] + v2 * attr[2, 3]
             if separate:
                 s_r = attr[0, 4] + v1 * attr[1, 4] + v2 * attr[2, 4]
                 s_g = attr[0, 5] + v1 * attr[1, 5] + v2 * attr[2, 5]

@@ -134,6 +134,15 @@ def draw_rect(fb: Framebuffer, state: DrawState):
     return np.array([x0, y0, x1, y1], dtype=np.int64)
 
 
+def _diffuse_follows_colors(lit) -> bool:
+    """Whether colour material makes the vertex colours the diffuse colour of some face.
+
+    GL's lit alpha is the diffuse alpha; unless it follows the vertex colours
+    it is one value per face, so a triangle's three vertices share it.
+    """
+    return lit.color_material is not None and lit.color_material[1] in ("diffuse", "ambient_and_diffuse")
+
+
 def feature_key(state: DrawState, smooth: bool, perspective: bool, packed=None) -> int:
     key = 0
     if state.depth_test:
@@ -151,6 +160,8 @@ def feature_key(state: DrawState, smooth: bool, perspective: bool, packed=None) 
         key |= K.INTERP_COLOR
         if lit is not None and lit.separate_specular:
             key |= K.SECONDARY
+        if lit is not None and not _diffuse_follows_colors(lit):
+            key |= K.ONE_ALPHA
     if perspective:
         key |= K.PERSPECTIVE
     if packed is not None:
