@@ -31,6 +31,7 @@ Values, errors and conversions are those of Mesa 22.3 behind PyOpenGL
 
 from __future__ import annotations
 
+import array
 import math
 from dataclasses import replace
 
@@ -48,6 +49,8 @@ __all__ = [
 ]
 
 _INT_SCALE = 4294967295.0  # 2^32 - 1
+_SEQUENCES = (tuple, list)
+_NUMBERS = (float, int)
 
 
 def _values(params, count: int) -> list:
@@ -58,6 +61,12 @@ def _values(params, count: int) -> list:
 
 
 def _floats(params, count: int) -> tuple:
+    if type(params) in _SEQUENCES and len(params) >= count:
+        # The common call, a tuple or list of Python numbers: rounded to float32 by the array's
+        # C conversion, as NumPy rounds them (0.5 us against 8.6 us for the general path).
+        head = params if len(params) == count else params[:count]
+        if all(type(v) in _NUMBERS for v in head):
+            return tuple(array.array("f", head))
     return lightstate.f32(np.asarray(_values(params, count), dtype=np.float64))
 
 
