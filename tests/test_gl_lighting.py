@@ -818,7 +818,8 @@ if __name__ == "__main__":
 
 @pytest.mark.parametrize("params", [(0.4, 0.8, 1.0, 0.0), [1, 2, 3, 4, 5], (1e39, -1e39, float("nan"), float("inf")),
                                     (3, 0.1, 1e-46, 7), (2**63 - 1,), [0.1, 0.2, 0.3], (True, 0.5, 1, 2),
-                                    (-0.0, 5e-324, 1.5e-45, 3.4e38), np.array([0.1, 0.7, 2.0, 3.0]), 0.25])
+                                    (-0.0, 5e-324, 1.5e-45, 3.4e38), np.array([0.1, 0.7, 2.0, 3.0]), 0.25, 7, 1e39,
+                                    np.float32(0.3)])
 @pytest.mark.parametrize("count", [1, 3, 4])
 def test_float_parameters_round_to_float32_on_every_path(params, count):
     """glLightfv's and glMaterialfv's values: the quick path for Python numbers rounds as NumPy's float32 does."""

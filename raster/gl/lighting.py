@@ -67,6 +67,8 @@ def _floats(params, count: int) -> tuple:
         head = params if len(params) == count else params[:count]
         if all(type(v) in _NUMBERS for v in head):
             return tuple(array.array("f", head))
+    elif type(params) in _NUMBERS:  # glMaterialf's and glLightf's one number
+        return tuple(array.array("f", (params,))) + (0.0,) * (count - 1)
     return lightstate.f32(np.asarray(_values(params, count), dtype=np.float64))
 
 
