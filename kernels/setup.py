@@ -80,20 +80,36 @@ def _edge_coefficients(xa, ya, xb, yb):
     a = ya - yb
     b = xb - xa
     c = -(a * xa + b * ya) + (a + b) * HALF
-    dy = yb - ya
-    dx = xb - xa
-    if not (dy < 0 or (dy == 0 and dx > 0)):
-        c -= 1
+    # The edge owns its centres if dy = yb - ya < 0, or dy == 0 and dx = xb - xa > 0: if
+    # dy 2**32 - dx < 0, since |dx| < 2**31 (coordinates below FIXED_LIMIT = 2**30); its sign bit
+    # is then -1 (>> 63), which cancels the lowering by one.  Arithmetic, fewer instructions than the tests.
+    c += -1 - ((((yb - ya) << 32) - b) >> 63)
     return a, b, c
 
 
 @njit(forceinline=True, error_model="numpy")
-def _store_edge(a, b, c, edge_ab, edge_c, t, k):
-    """Edge k of row t (``_edge_coefficients``): ``edge_ab`` keeps A and B (26 bits: int32),
-    ``edge_c`` the value at the centre of pixel (0, 0) (50 bits at a pixel: int64)."""
-    edge_ab[t, 2 * k + 0] = a
-    edge_ab[t, 2 * k + 1] = b
-    edge_c[t, k] = c
+def _pair(lo, hi):
+    """Two int32 values (given wider) as the int64 whose bytes they are side by side: ``lo`` first (little-endian).
+
+    One store of it writes two int32 columns of a row (through an int64 view of
+    the row array): LLVM does not merge the two stores itself.
+    """
+    return (lo & 0xFFFFFFFF) | (hi << 32)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _unpair(v):
+    """The two int32 values (as int64) whose bytes make the int64 ``v``: low half first (``_pair``'s inverse)."""
+    return (v << 32) >> 32, v >> 32
+
+
+@njit(forceinline=True, error_model="numpy")
+def _store_edge(a, b, c, edge_ab, edge_c, t3, k):
+    """Edge k of the row whose entries start at ``t3`` (three a row, ``_edge_coefficients``): ``edge_ab``
+    keeps A and B (26 bits: int32, the pair written as one int64 of an int64 view, ``_pair``), ``edge_c``
+    the value at the centre of pixel (0, 0) (50 bits at a pixel: int64)."""
+    edge_ab[t3 + np.uint64(k)] = _pair(a, b)
+    edge_c[t3 + np.uint64(k)] = c
 
 
 # A box of at most this many pixels is tested at its pixel centres in setup, and a triangle
@@ -149,8 +165,8 @@ def _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1):
 
 
 @njit(forceinline=True, error_model="numpy")
-def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
-    """Plane v(x, y) = a x + b y + c through three values at pixel-space points.
+def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t3):
+    """Plane v(x, y) = a x + b y + c through three values at pixel-space points: a, b, c from ``out[t3]`` on.
 
     Stored for evaluation at integer pixel coordinates (the centre offset is
     folded into c).  float64 so that extreme depth ranges keep what float32
@@ -160,9 +176,9 @@ def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t, k):
     d2 = v2 - v0
     a = (d1 * (y2 - y0) - d2 * (y1 - y0)) * inv_area
     b = (d2 * (x1 - x0) - d1 * (x2 - x0)) * inv_area
-    out[t, 3 * k + 0] = a
-    out[t, 3 * k + 1] = b
-    out[t, 3 * k + 2] = v0 - a * (x0 - 0.5) - b * (y0 - 0.5)
+    out[t3] = a
+    out[t3 + np.uint64(1)] = b
+    out[t3 + np.uint64(2)] = v0 - a * (x0 - 0.5) - b * (y0 - 0.5)
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -185,32 +201,41 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
     A function of its own, called once per chunk on slices, so that every
     index is counted from 0: LLVM then knows no index is negative and drops
     the wraparound of each array access (the loop over ``range(lo, hi)`` of
-    the whole arrays took 1.7 times as long).
+    the whole arrays took 1.7 times as long).  The arrays are ``setup``'s
+    flat views: ``triangles`` three entries a triangle, ``xy_fixed`` one
+    int64 a vertex, ``pos_window`` four entries a vertex, ``bbox`` two int64
+    a row, ``edge_ab``, ``edge_c``, ``zplane`` and ``verts`` three.
     """
     counts[:] = 0
-    r = 0
-    for t in range(triangles.shape[0]):
+    r = np.uint64(0)  # unsigned, as the vertex indices: no code at each store for an index counting from the end
+    r2 = np.uint64(0)  # 2 r: the row's first entry in ``bbox``
+    r3 = np.uint64(0)  # 3 r: in ``verts``, ``edge_ab``, ``edge_c`` and ``zplane``
+    # Loop invariants read once: LLVM reloads rect each time (a store to the rows might change it).
+    lo_bias = ONE - 1 - HALF - reach
+    hi_bias = reach - HALF
+    rx0, ry0, rx1, ry1 = np.int64(rect[0]), np.int64(rect[1]), np.int64(rect[2]) - 1, np.int64(rect[3]) - 1
+    for t in range(skip.shape[0]):
+        t3 = np.uint64(3 * t)
         if skip[t]:
             continue
         # Unsigned, for the indices were checked (kernels.vertex.classify): no code at each
         # gather for a negative index counting from the end (5 % of setup's time).
-        i0 = np.uint64(triangles[t, 0])
-        i1 = np.uint64(triangles[t, 1])
-        i2 = np.uint64(triangles[t, 2])
-        x0 = np.int64(xy_fixed[i0, 0])
-        y0 = np.int64(xy_fixed[i0, 1])
-        x1 = np.int64(xy_fixed[i1, 0])
-        y1 = np.int64(xy_fixed[i1, 1])
-        x2 = np.int64(xy_fixed[i2, 0])
-        y2 = np.int64(xy_fixed[i2, 1])
-        if max(x0, y0, x1, y1, x2, y2) >= FIXED_LIMIT:
+        i0 = np.uint64(triangles[t3])
+        i1 = np.uint64(triangles[t3 + np.uint64(1)])
+        i2 = np.uint64(triangles[t3 + np.uint64(2)])
+        x0, y0 = _unpair(xy_fixed[i0])
+        x1, y1 = _unpair(xy_fixed[i1])
+        x2, y2 = _unpair(xy_fixed[i2])
+        x_max = max(x0, x1, x2)
+        y_max = max(y0, y1, y2)
+        if max(x_max, y_max) >= FIXED_LIMIT:
             continue  # a window position that is none (not finite)
         # Pixels whose centres (or samples, within reach of them) may be inside:
         # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
-        bx0 = max((min(x0, x1, x2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[0])
-        by0 = max((min(y0, y1, y2) - HALF - reach + ONE - 1) >> SUBPIXEL_BITS, rect[1])
-        bx1 = min((max(x0, x1, x2) - HALF + reach) >> SUBPIXEL_BITS, rect[2] - 1)
-        by1 = min((max(y0, y1, y2) - HALF + reach) >> SUBPIXEL_BITS, rect[3] - 1)
+        bx0 = max((min(x0, x1, x2) + lo_bias) >> SUBPIXEL_BITS, rx0)
+        by0 = max((min(y0, y1, y2) + lo_bias) >> SUBPIXEL_BITS, ry0)
+        bx1 = min((x_max + hi_bias) >> SUBPIXEL_BITS, rx1)
+        by1 = min((y_max + hi_bias) >> SUBPIXEL_BITS, ry1)
         if bx0 > bx1 or by0 > by1:
             continue  # no pixel centre in reach: most triangles of a dense mesh end here
         area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
@@ -233,40 +258,42 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
         keep = np.int64((reach != 0) | ((bx1 - bx0 + 1) * (by1 - by0 + 1) > COVER_TEST_PIXELS)
                         | _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1))
         front[r] = is_front
-        bbox[r, 0] = bx0
-        bbox[r, 1] = by0
-        bbox[r, 2] = bx1
-        bbox[r, 3] = by1
+        bbox[r2] = _pair(bx0, by0)
+        bbox[r2 + np.uint64(1)] = _pair(bx1, by1)
         count_tiles(bx0, by0, bx1, by1, tiles_x, counts, keep)
-        verts[r, 0] = i0
-        verts[r, 1] = i1
-        verts[r, 2] = i2
-        _store_edge(a0, b0, c0, edge_ab, edge_c, r, 0)
-        _store_edge(a1, b1, c1, edge_ab, edge_c, r, 1)
-        _store_edge(a2, b2, c2, edge_ab, edge_c, r, 2)
+        verts[r3] = i0
+        verts[r3 + np.uint64(1)] = i1
+        verts[r3 + np.uint64(2)] = i2
+        _store_edge(a0, b0, c0, edge_ab, edge_c, r3, 0)
+        _store_edge(a1, b1, c1, edge_ab, edge_c, r3, 1)
+        _store_edge(a2, b2, c2, edge_ab, edge_c, r3, 2)
         inv_area[r] = 1.0 / area
         # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
         # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
         # float64, so that extreme depth ranges keep what float32 storage allows.
         # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
-        fx0 = pos_window[i0, 0]
-        fy0 = pos_window[i0, 1]
-        fx1 = pos_window[i1, 0]
-        fy1 = pos_window[i1, 1]
-        fx2 = pos_window[i2, 0]
-        fy2 = pos_window[i2, 1]
+        p0, p1, p2 = i0 * np.uint64(4), i1 * np.uint64(4), i2 * np.uint64(4)  # x, y, z, 1/w a vertex
+        fx0 = pos_window[p0]
+        fy0 = pos_window[p0 + np.uint64(1)]
+        fx1 = pos_window[p1]
+        fy1 = pos_window[p1 + np.uint64(1)]
+        fx2 = pos_window[p2]
+        fy2 = pos_window[p2 + np.uint64(1)]
         fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
         if abs(fa) * (ONE * ONE) < 0.5 * area:
             fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
             fa = area / (ONE * ONE)
-        _plane(pos_window[i0, 2], pos_window[i1, 2], pos_window[i2, 2], fx0, fy0, fx1, fy1, fx2, fy2,
-               1.0 / fa, zplane, r, 0)
+        z = np.uint64(2)
+        _plane(pos_window[p0 + z], pos_window[p1 + z], pos_window[p2 + z], fx0, fy0, fx1, fy1, fx2, fy2,
+               1.0 / fa, zplane, r3)
         if flat:
             width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
             off = width if (two_side and not is_front) else 0
             flat_color[r] = _flat_color(attrs, provoking[t], off, width, secondary)
-        r += keep
-    return r
+        r += np.uint64(keep)
+        r2 += np.uint64(2 * keep)
+        r3 += np.uint64(3 * keep)
+    return np.int64(r)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
@@ -296,13 +323,30 @@ def setup(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_side, sec
     the provoking vertex: rgba in the first four columns of its side (the back
     side, columns K..2K, for back faces when ``two_side``, K = Ka / 2) plus,
     when ``secondary``, the specular rgb in the next three.
+
+    Every array but ``provoking``, ``skip`` and ``attrs`` must be C-contiguous.
     """
+    if triangles.shape[1] != 3 or xy_fixed.shape[1] != 2 or pos_window.shape[1] != 4:
+        raise ValueError("setup takes triangles (T, 3), xy_fixed (V, 2) and pos_window (V, 4)")
     n = triangles.shape[0]
     chunks = chunk_rows.shape[0]
+    # Inputs and rows flat (C-contiguous arrays, as raster.pipeline's are): an entry is then at a
+    # row's number times a constant, plus a constant, rather than at the row times a stride kept
+    # in memory, and the int32 pairs (a vertex's x, y; a box corner's; an edge's A, B) are each
+    # one int64 (_pair, _unpair), one load or store instead of two.
+    tris3 = triangles.reshape(3 * n)
+    xy = xy_fixed.view(np.int64).reshape(xy_fixed.shape[0])
+    pos4 = pos_window.reshape(4 * pos_window.shape[0])
+    bbox2 = bbox.view(np.int64).reshape(2 * n)  # x0, y0 | x1, y1
+    edge_ab3 = edge_ab.view(np.int64).reshape(3 * n)  # A, B of each edge
+    edge_c3 = edge_c.reshape(3 * n)
+    zplane3 = zplane.reshape(3 * n)
+    verts3 = verts.reshape(3 * n)
     for c in prange(chunks):
         lo = chunk_start(n, chunks, c)
         hi = chunk_start(n, chunks, c + 1)
-        chunk_rows[c] = _setup_chunk(triangles[lo:hi], provoking[lo:hi], skip[lo:hi], xy_fixed, pos_window, attrs,
+        chunk_rows[c] = _setup_chunk(tris3[3 * lo:3 * hi], provoking[lo:hi], skip[lo:hi], xy, pos4, attrs,
                                      two_side, secondary, rect, reach, cull, front_ccw, flat, tiles_x, tile_counts[c],
-                                     front[lo:hi], bbox[lo:hi], edge_ab[lo:hi], edge_c[lo:hi], zplane[lo:hi],
-                                     inv_area[lo:hi], verts[lo:hi], flat_color[lo:hi])
+                                     front[lo:hi], bbox2[2 * lo:2 * hi], edge_ab3[3 * lo:3 * hi],
+                                     edge_c3[3 * lo:3 * hi], zplane3[3 * lo:3 * hi], inv_area[lo:hi],
+                                     verts3[3 * lo:3 * hi], flat_color[lo:hi])

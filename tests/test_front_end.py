@@ -188,3 +188,62 @@ def test_a_non_finite_vertex_drops_its_triangles_only():
                                           (0, True), (K.TEXTURE, True), (K.DEPTH_TEST, True)])
 def test_flat_colour_is_set_up_for_the_keys_that_read_it(bits, needed):
     assert pipeline.flat_color_needed(bits) is needed
+
+
+def test_edge_rows_follow_the_fill_rule_on_far_and_axis_aligned_edges():
+    """Each row's edges A, B, C (and box, area, vertex order) against first principles, in Python integers.
+
+    The vertices lie on a coarse grid (many horizontal and vertical edges, the
+    fill rule's cases), a little off it, or as far from the window as the
+    guard band lets them be (2**16 pixels), where A and B have 26 bits.
+    """
+    from kernels import setup as setup_kernel
+
+    rng = np.random.default_rng(11)
+    v = 3000
+    xy = (rng.integers(-3, 12, (v, 2)) * 64 * ONE // 8).astype(np.int32)  # steps of 8 pixels, window 64x64
+    xy[rng.random(v) < 0.1] += rng.integers(-ONE, ONE, (2,)).astype(np.int32)  # off the grid
+    far = rng.random(v) < 0.15
+    xy[far] = rng.choice([-(2**24) + 1, 2**24 - 1, -(2**23), 2**23 + 77], (far.sum(), 2))
+    pos = np.zeros((v, 4))
+    pos[:, :2] = xy / ONE
+    pos[:, 3] = 1.0
+    n = 20000
+    tris = rng.integers(0, v, (n, 3)).astype(np.int64)
+    chunks = 4
+    tiles_x, tiles = 1, 1
+    out = dict(chunk_rows=np.zeros(chunks, np.int64), tile_counts=np.zeros((chunks, tiles), np.int64),
+               front=np.zeros(n, np.uint8), bbox=np.zeros((n, 4), np.int32), edge_ab=np.zeros((n, 6), np.int32),
+               edge_c=np.zeros((n, 3), np.int64), zplane=np.zeros((n, 3)), inv_area=np.zeros(n),
+               verts=np.zeros((n, 3), np.int32), flat_color=np.zeros(n, np.uint32))
+    rect = np.array([0, 0, 64, 64], np.int64)
+    setup_kernel.setup(tris, tris[:, 0].copy(), np.zeros(n, np.uint8), xy, pos, np.zeros((v, 4), np.float32),
+                       False, False, rect, 0, setup_kernel.CULL_NONE, True, False, tiles_x, *out.values())
+    checked = 0
+    for c in range(chunks):
+        lo = n * c // chunks
+        for r in range(lo, lo + int(out["chunk_rows"][c])):
+            p = [(int(xy[i, 0]), int(xy[i, 1])) for i in out["verts"][r]]
+            area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1])
+            assert area > 0  # counter-clockwise
+            assert out["inv_area"][r] == 1.0 / area
+            for k in range(3):
+                (xa, ya), (xb, yb) = p[(k + 1) % 3], p[(k + 2) % 3]
+                a, b = ya - yb, xb - xa
+                owns = yb - ya < 0 or (yb == ya and xb - xa > 0)
+                want = -(a * xa + b * ya) + (a + b) * HALF - (0 if owns else 1)
+                assert (int(out["edge_ab"][r, 2 * k]), int(out["edge_ab"][r, 2 * k + 1])) == (a, b), (r, k)
+                assert int(out["edge_c"][r, k]) == want, (r, k)
+            x, y = [q[0] for q in p], [q[1] for q in p]
+            box = [max((min(x) - HALF + ONE - 1) >> SUBPIXEL_BITS, 0), max((min(y) - HALF + ONE - 1) >> SUBPIXEL_BITS, 0),
+                   min((max(x) - HALF) >> SUBPIXEL_BITS, 63), min((max(y) - HALF) >> SUBPIXEL_BITS, 63)]
+            assert list(out["bbox"][r]) == box, r
+            checked += 1
+    owned = sum(int(out["chunk_rows"][c]) for c in range(chunks))
+    assert checked == owned > 2000
+    assert out["tile_counts"].sum() == owned
+    # The kernel reads its inputs as flat rows of 3, 2 and 4 entries: other widths are refused, not misread.
+    with pytest.raises(ValueError, match=r"pos_window \(V, 4\)"):
+        setup_kernel.setup(tris, tris[:, 0].copy(), np.zeros(n, np.uint8), xy, pos[:, :3].copy(),
+                           np.zeros((v, 4), np.float32), False, False, rect, 0, setup_kernel.CULL_NONE, True, False,
+                           tiles_x, *out.values())
