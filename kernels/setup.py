@@ -255,8 +255,12 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
         # A small box whose centres the triangle misses gets no row, but without a branch: the
         # row is written anyway and r advances only if kept.  A branch here was mispredicted
         # often enough to cost more than writing the row (docs/benchmarks.md, session 5).
-        keep = np.int64((reach != 0) | ((bx1 - bx0 + 1) * (by1 - by0 + 1) > COVER_TEST_PIXELS)
-                        | _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1))
+        # With samples off the centre (reach) every row is kept: the test is skipped, a branch the
+        # same way for the whole draw.
+        keep = np.int64(1)
+        if reach == 0:
+            keep = np.int64(((bx1 - bx0 + 1) * (by1 - by0 + 1) > COVER_TEST_PIXELS)
+                            | _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1))
         front[r] = is_front
         bbox[r2] = _pair(bx0, by0)
         bbox[r2 + np.uint64(1)] = _pair(bx1, by1)
