@@ -143,7 +143,7 @@ def _diffuse_follows_colors(lit) -> bool:
     return lit.color_material is not None and lit.color_material[1] in ("diffuse", "ambient_and_diffuse")
 
 
-def feature_key(state: DrawState, smooth: bool, perspective: bool, packed=None) -> int:
+def feature_key(state: DrawState, smooth: bool, perspective: bool, packed=None, colors_one_alpha=False) -> int:
     key = 0
     if state.depth_test:
         key |= K.DEPTH_TEST | (K.DEPTH_FUNCS.index(state.depth_func) << K.DEPTH_FUNC_SHIFT)
@@ -160,7 +160,7 @@ def feature_key(state: DrawState, smooth: bool, perspective: bool, packed=None) 
         key |= K.INTERP_COLOR
         if lit is not None and lit.separate_specular:
             key |= K.SECONDARY
-        if lit is not None and not _diffuse_follows_colors(lit):
+        if (not _diffuse_follows_colors(lit)) if lit is not None else colors_one_alpha:
             key |= K.ONE_ALPHA
     if perspective:
         key |= K.PERSPECTIVE
@@ -212,6 +212,7 @@ class Shading(NamedTuple):
     material: np.ndarray
     model: np.ndarray
     cm: np.ndarray
+    one_alpha: bool = False  # unlit: every vertex has the same alpha (kernels.key.ONE_ALPHA)
 
 
 _NO_LIGHTS = (np.zeros((0, 21)), np.zeros((2, 17)), np.zeros(5), np.zeros(2, dtype=np.int64))
@@ -243,8 +244,11 @@ def vertex_shading(state: DrawState, pos, cols, normals) -> Shading:
         # GL clamps colours to [0, 1] after lighting, here with none, before rasterization; into
         # the workspace, since a fresh array of a big mesh pays its page faults every frame.
         attrs = workspace.get("attrs", (n, 4), np.float32)
-        np.clip(np.broadcast_to(cols, (n, 4)), 0.0, 1.0, out=attrs)
-        return Shading(attrs, 4, False, False, *_NO_LIGHTS)
+        if cols.shape[0] == 1:  # one colour for every vertex
+            np.clip(np.broadcast_to(cols, (n, 4)), 0.0, 1.0, out=attrs)
+            return Shading(attrs, 4, False, False, *_NO_LIGHTS, one_alpha=True)
+        differ = vertex.clamp_colors(np.ascontiguousarray(cols, dtype=np.float32), attrs)  # also checks the alphas
+        return Shading(attrs, 4, False, False, *_NO_LIGHTS, one_alpha=differ == 0)
     nrm = _normals(normals, n, state, one_row=True)
     cols = np.ascontiguousarray(cols, dtype=np.float32)
     mv = np.ascontiguousarray(state.eye_from_object, dtype=np.float64)
@@ -522,7 +526,7 @@ def draw(fb: Framebuffer, state: DrawState, positions, triangles, colors=None, n
     varying = per_vertex or state.lighting is not None
     smooth = varying and state.shade_model == "smooth"
     samples_key = multisample_key(fb, state)
-    key = feature_key(state, smooth, perspective, packed) | samples_key
+    key = feature_key(state, smooth, perspective, packed, shading.one_alpha) | samples_key
     texels, levels, tparams = _NO_TEXTURE if packed is None else (packed.texels, packed.levels, packed.params)
     env_color = np.asarray(state.texture.env_color if packed is not None else (0, 0, 0, 0), dtype=np.float32)
     tex_alpha = bool(getattr(state.texture.texture, "has_alpha", True)) if packed is not None else True

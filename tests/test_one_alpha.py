@@ -1,9 +1,12 @@
-"""A lit triangle's alpha is one value (GL's diffuse alpha): the raster kernel takes vertex 0's.
+"""A triangle's alpha is often one value: the raster kernel then takes vertex 0's.
 
 ``kernels.key.ONE_ALPHA`` is set for lit Gouraud keys unless colour material
-makes the vertex colours the diffuse colour.  Drawing with it must give the
-bits of drawing without it (the alpha interpolated between equal values),
-each face keeping its own material's alpha under two-sided lighting.
+makes the vertex colours the diffuse colour (GL's lit alpha is the diffuse
+alpha), and for unlit Gouraud keys whose vertex colours share one alpha
+(``kernels.vertex.clamp_colors`` counts them as it clamps).  Drawing with it
+must give the bits of drawing without it (the alpha interpolated between
+equal values), each face keeping its own material's alpha under two-sided
+lighting.
 """
 
 import numpy as np
@@ -11,7 +14,9 @@ import pytest
 
 import raster.gl as gl
 from kernels import key as K
-from raster import pipeline
+from kernels import vertex
+from raster import pipeline, transform
+from raster.framebuffer import Framebuffer
 from raster.state import DrawState, LightingState
 
 SIZE = 96
@@ -99,3 +104,54 @@ def test_one_alpha_unless_colour_material_sets_the_diffuse_colour(color_material
     assert bool(key & K.ONE_ALPHA) is one
     assert not pipeline.feature_key(DrawState(), smooth=True, perspective=False) & K.ONE_ALPHA  # unlit colours vary
     assert not pipeline.feature_key(_lit(), smooth=False, perspective=False) & K.ONE_ALPHA  # flat: nothing interpolated
+
+
+def test_clamp_colors_is_np_clip_and_counts_other_alphas():
+    rng = np.random.default_rng(11)
+    cols = rng.uniform(-0.5, 1.5, (1001, 4)).astype(np.float32)
+    cols[:, 3] = 0.25
+    cols[5] = (np.nan, -0.0, np.inf, 0.25)
+    cols[6, :3] = (-np.inf, 1.0, 0.0)
+    out = np.empty_like(cols)
+    assert vertex.clamp_colors(cols, out) == 0
+    np.testing.assert_array_equal(out.view(np.uint32), np.clip(cols, 0.0, 1.0).view(np.uint32))  # NaN and -0.0 kept
+    cols[[0, 7, 1000], 3] = (0.5, 2.0, np.nan)  # the first one differs from all the others; NaN differs from all
+    assert vertex.clamp_colors(cols, out) == 1000
+    cols[:, 3] = 0.25
+    cols[[7, 1000], 3] = (2.0, np.nan)
+    assert vertex.clamp_colors(cols, out) == 2
+    assert vertex.clamp_colors(cols[:0], out[:0]) == 0
+
+
+def _unlit_image(monkeypatch, alphas, one_alpha: bool):
+    """A smooth unlit mesh with per-vertex colours and the given alphas, drawn through the pipeline; (image, keys)."""
+    keys = []
+    real_run = pipeline.raster_kernel.rasterize
+    monkeypatch.setattr(pipeline.raster_kernel, "rasterize", lambda key, *a: (keys.append(key), real_run(key, *a))[1])
+    if not one_alpha:
+        real = pipeline.feature_key
+        monkeypatch.setattr(pipeline, "feature_key", lambda *a, **k: real(*a, **k) & ~K.ONE_ALPHA)
+    pos, indices, _ = _quads()
+    rng = np.random.default_rng(5)
+    colors = np.concatenate([rng.uniform(0.0, 1.0, (len(pos), 3)), np.broadcast_to(alphas, (len(pos), 1))], axis=1)
+    fb = Framebuffer(SIZE, SIZE)
+    fb.clear(color=(0.0, 0.0, 0.0, 0.0), depth=1.0)
+    state = DrawState(eye_from_object=transform.look_at((0.4, 0.3, 2.5), (0.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+                      clip_from_eye=transform.perspective(50.0, 1.0, 0.5, 10.0), viewport=(0, 0, SIZE, SIZE),
+                      depth_test=True)
+    pipeline.draw(fb, state, pos, indices.reshape(-1, 3), colors.astype(np.float32))
+    monkeypatch.undo()
+    return fb.read_color(), keys
+
+
+def test_unlit_colours_of_one_alpha_draw_the_interpolated_bits(monkeypatch):
+    with_bit, keys = _unlit_image(monkeypatch, 0.6, one_alpha=True)
+    assert keys and keys[-1] & K.ONE_ALPHA and keys[-1] & K.INTERP_COLOR
+    without, keys = _unlit_image(monkeypatch, 0.6, one_alpha=False)
+    assert not keys[-1] & K.ONE_ALPHA
+    np.testing.assert_array_equal(with_bit, without)
+    assert (with_bit[..., 3] == round(0.6 * 255)).sum() > 1000
+    varying = np.linspace(0.0, 1.0, 50)[:, None]
+    image, keys = _unlit_image(monkeypatch, varying, one_alpha=True)
+    assert not keys[-1] & K.ONE_ALPHA  # the alphas differ: interpolated
+    assert len(np.unique(image[..., 3])) > 20
