@@ -27,8 +27,9 @@ TEX_SEPARATE = 1 << 22  # with TEXTURE (Gouraud or flat): the specular colour is
 SAMPLES_SHIFT = 23  # two bits: kernels.multisample's sample-count code; 0 is one sample (none of its code)
 SAMPLES_MASK = 3 << SAMPLES_SHIFT
 SAMPLES_AT_CENTRE = 1 << 25  # with SAMPLES: every sample at the pixel centre (GL_MULTISAMPLE disabled)
-ONE_ALPHA = 1 << 26  # with INTERP_COLOR: a triangle's vertices share one alpha (unlit colours of one alpha, or lit without colour material
-#                      on the diffuse colour): vertex 0's is the fragment's, not interpolated
+# With INTERP_COLOR: a triangle's vertices share one alpha (unlit colours of one alpha, or lit
+# without colour material on the diffuse colour): vertex 0's is the fragment's, not interpolated.
+ONE_ALPHA = 1 << 26
 
 TEX_ENVS = ("modulate", "replace", "decal", "blend")
 MODULATE, REPLACE, DECAL, BLEND = range(4)

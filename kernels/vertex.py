@@ -359,8 +359,8 @@ def clamp_colors(colors, out):
     GL clamps unlit vertex colours before rasterization.  Returns how many
     vertices' alpha differs from the first one's: 0 when all share it, which
     lets the raster kernel take it as it is (``kernels.key.ONE_ALPHA``).
-    One pass over the flat values, in vector lanes, on the calling thread: as
-    fast as ``np.clip`` (500k vertices: 0.59 against 0.61 ms), where two
+    One pass over the flat values, in vector lanes, on the calling thread
+    (500k vertices: 1.28 ms against 1.83 ms for ``np.clip`` alone); two
     threads gained nothing and paid the second thread's wake-up (0.09 against
     0.03 ms at 50k).
     """
