@@ -70,73 +70,118 @@ def outcode(x, y, z, w, gx, gy):
 
 
 @njit(forceinline=True, error_model="numpy")
-def window_of(x, y, z, w, window, out, i):
-    """Perspective divide, viewport and depth range; garbage-free for w <= 0."""
-    if w >= W_EPSILON:
-        q = 1.0 / w
-        out[i, 0] = window[0] + window[1] * (x * q)
-        out[i, 1] = window[2] + window[3] * (y * q)
-        out[i, 2] = window[4] + window[5] * (z * q)
-        out[i, 3] = q
-    else:
-        out[i, 0] = 0.0
-        out[i, 1] = 0.0
-        out[i, 2] = 0.0
-        out[i, 3] = 0.0
+def window_of(x, y, z, w, window):
+    """Perspective divide, viewport and depth range: window (x, y, z, 1/w); zeros for w below W_EPSILON.
+
+    Chosen, not branched: the transform's loop over vertices vectorises.
+    """
+    ok = w >= W_EPSILON
+    q = 1.0 / w
+    wx = window[0] + window[1] * (x * q)
+    wy = window[2] + window[3] * (y * q)
+    wz = window[4] + window[5] * (z * q)
+    return wx if ok else 0.0, wy if ok else 0.0, wz if ok else 0.0, q if ok else 0.0
+
+
+@njit(forceinline=True, error_model="numpy")
+def _entries(m):
+    """A (4, 4) matrix's 16 entries, row by row, read once: locals rather than loads at each vertex."""
+    return (m[0, 0], m[0, 1], m[0, 2], m[0, 3], m[1, 0], m[1, 1], m[1, 2], m[1, 3],
+            m[2, 0], m[2, 1], m[2, 2], m[2, 3], m[3, 0], m[3, 1], m[3, 2], m[3, 3])
+
+
+@njit(forceinline=True, error_model="numpy")
+def _times(e, x, y, z, w):
+    """The matrix of entries ``e`` (``_entries``) times (x, y, z, w): the one order every path sums in."""
+    return (e[0] * x + e[1] * y + e[2] * z + e[3] * w,
+            e[4] * x + e[5] * y + e[6] * z + e[7] * w,
+            e[8] * x + e[9] * y + e[10] * z + e[11] * w,
+            e[12] * x + e[13] * y + e[14] * z + e[15] * w)
 
 
 @njit(forceinline=True, error_model="numpy")
 def _eye_homogeneous(pos_object, i, m):
     """Vertex i's homogeneous eye position (ex, ey, ez, ew) under ``m``, eye_from_object."""
-    ox = pos_object[i, 0]
-    oy = pos_object[i, 1]
-    oz = pos_object[i, 2]
-    ow = pos_object[i, 3]
-    ex = m[0, 0] * ox + m[0, 1] * oy + m[0, 2] * oz + m[0, 3] * ow
-    ey = m[1, 0] * ox + m[1, 1] * oy + m[1, 2] * oz + m[1, 3] * ow
-    ez = m[2, 0] * ox + m[2, 1] * oy + m[2, 2] * oz + m[2, 3] * ow
-    ew = m[3, 0] * ox + m[3, 1] * oy + m[3, 2] * oz + m[3, 3] * ow
-    return ex, ey, ez, ew
+    return _times(_entries(m), pos_object[i, 0], pos_object[i, 1], pos_object[i, 2], pos_object[i, 3])
 
 
 @njit(forceinline=True, error_model="numpy")
 def _clip_position(pos_object, i, eye_from_object, clip_from_eye):
     """Vertex i's clip position (x, y, z, w): object to eye to clip space."""
-    p = clip_from_eye
     ex, ey, ez, ew = _eye_homogeneous(pos_object, i, eye_from_object)
-    x = p[0, 0] * ex + p[0, 1] * ey + p[0, 2] * ez + p[0, 3] * ew
-    y = p[1, 0] * ex + p[1, 1] * ey + p[1, 2] * ez + p[1, 3] * ew
-    z = p[2, 0] * ex + p[2, 1] * ey + p[2, 2] * ez + p[2, 3] * ew
-    w = p[3, 0] * ex + p[3, 1] * ey + p[3, 2] * ez + p[3, 3] * ew
-    return x, y, z, w
+    return _times(_entries(clip_from_eye), ex, ey, ez, ew)
+
+
+@njit(forceinline=True, error_model="numpy")
+def _fixed_pair(wx, wy):
+    """Window x, y snapped (``snap_to_fixed``), as the int64 whose bytes are the int32 pair (x first)."""
+    return (np.int64(snap_to_fixed(wx)) & 0xFFFFFFFF) | (np.int64(snap_to_fixed(wy)) << 32)
+
+
+# How far ahead classify asks for the triangles it reads (kernels.prefetch): read in order, but
+# last touched a frame ago (docs/benchmarks.md, session 6).  The transform's vectorised loop gains
+# nothing from asking (500k vertices, one thread: 4.1 ms without, 5.6 ms asking 128 ahead).
+PREFETCH_TRIANGLES = 32
+
+# Vertices per iteration of the transform's parallel loop, each a loop over its vertices that LLVM
+# vectorises (eight float64 lanes).
+TRANSFORM_BLOCK = 1024
+
+
+@njit(error_model="numpy")
+def _transform_block(src, eye, clip, window, gx, gy, dst, xy, codes):
+    """``transform`` for one block: ``src`` and ``dst`` four entries a vertex, ``xy`` one int64 a vertex.
+
+    Flat arrays, matrices in locals and no branch but those LLVM turns into
+    selects: the loop vectorises (a vertex loop over the (N, 4) arrays,
+    with a prefetch in it, stayed scalar: 50k vertices on one thread,
+    1.35 against 0.34 ms).  Each vertex's arithmetic is the scalar paths'
+    (``_clip_position``), so the bits are theirs.
+    """
+    m = _entries(eye)
+    p = _entries(clip)
+    for i in range(codes.shape[0]):
+        k = np.uint64(4 * i)
+        x, y, z, w = _times(p, *_times(m, src[k], src[k + np.uint64(1)], src[k + np.uint64(2)], src[k + np.uint64(3)]))
+        codes[i] = outcode(x, y, z, w, gx, gy)
+        wx, wy, wz, q = window_of(x, y, z, w, window)
+        dst[k] = wx
+        dst[k + np.uint64(1)] = wy
+        dst[k + np.uint64(2)] = wz
+        dst[k + np.uint64(3)] = q
+        xy[i] = _fixed_pair(wx, wy)
 
 
 @njit(forceinline=True, error_model="numpy")
 def _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i):
-    window_of(x, y, z, w, window, pos_window, i)
-    xy_fixed[i, 0] = snap_to_fixed(pos_window[i, 0])
-    xy_fixed[i, 1] = snap_to_fixed(pos_window[i, 1])
-
-
-# How far ahead the transform asks for the positions it reads (kernels.prefetch).  The read is
-# sequential, yet the hardware's prefetch left the loop waiting on it: 500k vertices, one thread,
-# 9.3-11.6 ms without, 8.0-8.4 ms with 16 to 64 ahead (docs/benchmarks.md, session 6).
-PREFETCH_VERTICES = 32
-PREFETCH_TRIANGLES = 32  # the same for classify's triangle list
+    wx, wy, wz, q = window_of(x, y, z, w, window)
+    pos_window[i, 0] = wx
+    pos_window[i, 1] = wy
+    pos_window[i, 2] = wz
+    pos_window[i, 3] = q
+    xy_fixed[i, 0] = snap_to_fixed(wx)
+    xy_fixed[i, 1] = snap_to_fixed(wy)
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
 def transform(pos_object, eye_from_object, clip_from_eye, window, guard, pos_window, xy_fixed, codes):
-    """``window`` is (x0, sx, y0, sy, z0, sz): x_w = x0 + sx * x_ndc, etc."""
+    """``window`` is (x0, sx, y0, sy, z0, sz): x_w = x0 + sx * x_ndc, etc.
+
+    ``pos_object``, ``pos_window`` and ``xy_fixed`` must be C-contiguous.
+    """
+    if pos_object.shape[1] != 4 or pos_window.shape[1] != 4 or xy_fixed.shape[1] != 2:
+        raise ValueError("transform takes pos_object (N, 4), pos_window (N, 4) and xy_fixed (N, 2)")
+    n = pos_object.shape[0]
+    src = pos_object.reshape(4 * n)
+    dst = pos_window.reshape(4 * n)
+    xy = xy_fixed.view(np.int64).reshape(n)
     gx = guard[0]
     gy = guard[1]
-    n = pos_object.shape[0]
-    for i in prange(n):
-        if i + PREFETCH_VERTICES < n:
-            prefetch(pos_object, i + PREFETCH_VERTICES)
-        x, y, z, w = _clip_position(pos_object, i, eye_from_object, clip_from_eye)
-        codes[i] = outcode(x, y, z, w, gx, gy)
-        _window_and_fixed(x, y, z, w, window, pos_window, xy_fixed, i)
+    for b in prange((n + TRANSFORM_BLOCK - 1) // TRANSFORM_BLOCK):
+        lo = b * TRANSFORM_BLOCK
+        hi = min(lo + TRANSFORM_BLOCK, n)
+        _transform_block(src[4 * lo:4 * hi], eye_from_object, clip_from_eye, window, gx, gy, dst[4 * lo:4 * hi],
+                         xy[lo:hi], codes[lo:hi])
 
 
 @njit(cache=True, parallel=True, error_model="numpy")
