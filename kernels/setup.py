@@ -31,6 +31,7 @@ import numpy as np
 from numba import njit, prange
 
 from .binning import chunk_start, count_tiles
+from .stack import stack_empty, stack_empty_2d
 
 SUBPIXEL_BITS = 8
 ONE = 1 << SUBPIXEL_BITS
@@ -103,15 +104,6 @@ def _unpair(v):
     return (v << 32) >> 32, v >> 32
 
 
-@njit(forceinline=True, error_model="numpy")
-def _store_edge(a, b, c, edge_ab, edge_c, t3, k):
-    """Edge k of the row whose entries start at ``t3`` (three a row, ``_edge_coefficients``): ``edge_ab``
-    keeps A and B (26 bits: int32, the pair written as one int64 of an int64 view, ``_pair``), ``edge_c``
-    the value at the centre of pixel (0, 0) (50 bits at a pixel: int64)."""
-    edge_ab[t3 + np.uint64(k)] = _pair(a, b)
-    edge_c[t3 + np.uint64(k)] = c
-
-
 # A box of at most this many pixels is tested at its pixel centres in setup, and a triangle
 # that covers none of them gets no row: 59 % of the rows the 1M torus at 512x512 had reached the
 # raster kernel (and binning) for nothing, their one or two box pixels outside the triangle.
@@ -165,8 +157,8 @@ def _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1):
 
 
 @njit(forceinline=True, error_model="numpy")
-def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t3):
-    """Plane v(x, y) = a x + b y + c through three values at pixel-space points: a, b, c from ``out[t3]`` on.
+def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area):
+    """Plane v(x, y) = a x + b y + c through three values at pixel-space points: (a, b, c).
 
     Stored for evaluation at integer pixel coordinates (the centre offset is
     folded into c).  float64 so that extreme depth ranges keep what float32
@@ -176,9 +168,7 @@ def _plane(v0, v1, v2, x0, y0, x1, y1, x2, y2, inv_area, out, t3):
     d2 = v2 - v0
     a = (d1 * (y2 - y0) - d2 * (y1 - y0)) * inv_area
     b = (d2 * (x1 - x0) - d1 * (x2 - x0)) * inv_area
-    out[t3] = a
-    out[t3 + np.uint64(1)] = b
-    out[t3 + np.uint64(2)] = v0 - a * (x0 - 0.5) - b * (y0 - 0.5)
+    return a, b, v0 - a * (x0 - 0.5) - b * (y0 - 0.5)
 
 
 @njit(forceinline=True, error_model="numpy")
@@ -191,6 +181,153 @@ def _flat_color(attrs, p, off, width, secondary):
             v += attrs[p, off + 4 + c]
         packed |= np.uint32(np.floor(min(max(v, 0.0), 1.0) * 255.0 + 0.5)) << np.uint32(8 * c)
     return packed
+
+
+# Setup runs a chunk BLOCK triangles at a time, in two phases: the block's triangles side by side
+# into scratch (``_set_up_block``, a loop LLVM vectorises: 8 triangles a step in 512-bit registers),
+# then for the kept ones only, in order, their rows copied out (``_copy_row``), their tiles counted
+# and their flat colours.  128 was no faster; 64 keeps the scratch (9 KB) in L1.
+BLOCK = 64
+
+# Scratch rows of a block (stack arrays, ``kernels.stack``), a row's three entries in consecutive rows: int64 ...
+S_I0, S_I1, S_I2, S_BB0, S_BB1, S_AB0, S_AB1, S_AB2, S_C0, S_C1, S_C2, S_FRONT, S_KEEP = range(13)
+S_INTS = 13
+# ... and float64.
+S_Z0, S_Z1, S_Z2, S_INV = range(4)
+S_FLOATS = 4
+
+
+@njit(forceinline=True, error_model="numpy")
+def _set_up_block(first, nb, triangles, skip, xy_fixed, pos_window, lo_bias, hi_bias, rx0, ry0, rx1, ry1, cull,
+                  front_ccw, test_cover, si, sf):
+    """Triangles ``first`` .. ``first + nb - 1`` of the chunk set up side by side into columns 0 .. nb - 1 of
+    the scratch ``si`` (int64) and ``sf`` (float64), whether kept or not (``S_KEEP``: 1 for a row).
+
+    Every triangle does all the work, and each test becomes a choice
+    between values, so that the loop has no branch and LLVM vectorises it
+    (the scalar loop with an early exit per rejected triangle did about 500
+    instructions a kept triangle, a third of them spills).  The scratch is
+    on the stack, so its stores alias none of the arrays gathered from.
+    A rejected triangle's values are garbage, never read.  Skipped
+    triangles read vertex 0 (their indices need not be valid).  The float
+    expressions are those of the scalar kernel, operation for operation
+    (no fastmath, no contraction): the same bits, eight lanes at a time.
+    """
+    for j in range(nb):
+        t = first + np.uint64(j)
+        t3 = np.uint64(3) * t
+        skipped = skip[t] != 0
+        # Unsigned, for the indices were checked (kernels.vertex.classify): no code at each
+        # gather for a negative index counting from the end.
+        i0 = np.uint64(triangles[t3])
+        i1 = np.uint64(triangles[t3 + np.uint64(1)])
+        i2 = np.uint64(triangles[t3 + np.uint64(2)])
+        i0 = np.uint64(0) if skipped else i0
+        i1 = np.uint64(0) if skipped else i1
+        i2 = np.uint64(0) if skipped else i2
+        x0, y0 = _unpair(xy_fixed[i0])
+        x1, y1 = _unpair(xy_fixed[i1])
+        x2, y2 = _unpair(xy_fixed[i2])
+        x_max = max(x0, x1, x2)
+        y_max = max(y0, y1, y2)
+        finite = max(x_max, y_max) < FIXED_LIMIT  # else a window position that is none
+        # Pixels whose centres (or samples, within reach of them) may be inside:
+        # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
+        bx0 = max((min(x0, x1, x2) + lo_bias) >> SUBPIXEL_BITS, rx0)
+        by0 = max((min(y0, y1, y2) + lo_bias) >> SUBPIXEL_BITS, ry0)
+        bx1 = min((x_max + hi_bias) >> SUBPIXEL_BITS, rx1)
+        by1 = min((y_max + hi_bias) >> SUBPIXEL_BITS, ry1)
+        # An empty box (no pixel centre in reach) is where most triangles of a dense mesh end.
+        in_reach = (bx0 <= bx1) & (by0 <= by1)
+        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        is_front = (area > 0) == front_ccw
+        # CULL_BACK and CULL_FRONT are bits (CULL_BOTH both): the face's bit.
+        culled = ((cull >> np.int64(is_front)) & 1) != 0
+        # Counter-clockwise: attributes follow the vertices.
+        cw = area < 0
+        i1, i2 = (i2, i1) if cw else (i1, i2)
+        x1, x2 = (x2, x1) if cw else (x1, x2)
+        y1, y2 = (y2, y1) if cw else (y1, y2)
+        area = abs(area)
+        a0, b0, c0 = _edge_coefficients(x1, y1, x2, y2)  # opposite vertex 0: lambda_0
+        a1, b1, c1 = _edge_coefficients(x2, y2, x0, y0)  # opposite vertex 1: lambda_1
+        a2, b2, c2 = _edge_coefficients(x0, y0, x1, y1)  # opposite vertex 2: lambda_2
+        covers = True
+        if test_cover:  # the same way for the whole draw: without samples off the centre (reach)
+            covers = (((bx1 - bx0 + 1) * (by1 - by0 + 1) > COVER_TEST_PIXELS)
+                      | _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1))
+        si[S_KEEP, j] = np.int64((not skipped) & finite & in_reach & (area != 0) & (not culled) & covers)
+        si[S_I0, j] = i0
+        si[S_I1, j] = i1
+        si[S_I2, j] = i2
+        si[S_BB0, j] = _pair(bx0, by0)
+        si[S_BB1, j] = _pair(bx1, by1)
+        si[S_AB0, j] = _pair(a0, b0)
+        si[S_AB1, j] = _pair(a1, b1)
+        si[S_AB2, j] = _pair(a2, b2)
+        si[S_C0, j] = c0
+        si[S_C1, j] = c1
+        si[S_C2, j] = c2
+        si[S_FRONT, j] = is_front
+        sf[S_INV, j] = 1.0 / area
+        # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
+        # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
+        # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
+        p0, p1, p2 = i0 * np.uint64(4), i1 * np.uint64(4), i2 * np.uint64(4)  # x, y, z, 1/w a vertex
+        fx0 = pos_window[p0]
+        fy0 = pos_window[p0 + np.uint64(1)]
+        fx1 = pos_window[p1]
+        fy1 = pos_window[p1 + np.uint64(1)]
+        fx2 = pos_window[p2]
+        fy2 = pos_window[p2 + np.uint64(1)]
+        fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
+        sliver = abs(fa) * (ONE * ONE) < 0.5 * area
+        fx0 = x0 / ONE if sliver else fx0
+        fy0 = y0 / ONE if sliver else fy0
+        fx1 = x1 / ONE if sliver else fx1
+        fy1 = y1 / ONE if sliver else fy1
+        fx2 = x2 / ONE if sliver else fx2
+        fy2 = y2 / ONE if sliver else fy2
+        fa = area / (ONE * ONE) if sliver else fa
+        z = np.uint64(2)
+        za, zb, zc = _plane(pos_window[p0 + z], pos_window[p1 + z], pos_window[p2 + z], fx0, fy0, fx1, fy1, fx2,
+                            fy2, 1.0 / fa)
+        sf[S_Z0, j] = za
+        sf[S_Z1, j] = zb
+        sf[S_Z2, j] = zc
+
+
+@njit(forceinline=True, error_model="numpy")
+def _kept(si, nb, kept):
+    """The block's kept columns in order into ``kept``; returns how many.  Without a branch: each column is
+    written at the next place, which advances only if it is kept."""
+    m = np.uint64(0)
+    for j in range(nb):
+        kept[m] = j
+        m += np.uint64(si[S_KEEP, j])
+    return m
+
+
+@njit(forceinline=True, error_model="numpy")
+def _put3(out, r3, s, rows, j):
+    """Scratch rows ``rows`` .. ``rows + 2`` of column ``j`` into the row's three entries from ``out[r3]`` on."""
+    out[r3] = s[rows, j]
+    out[r3 + np.uint64(1)] = s[rows + 1, j]
+    out[r3 + np.uint64(2)] = s[rows + 2, j]
+
+
+@njit(forceinline=True, error_model="numpy")
+def _copy_row(si, sf, j, rk, front, bbox, edge_ab, edge_c, zplane, inv_area, verts):
+    """Scratch column ``j`` into row ``rk`` of the outputs (setup's flat views)."""
+    front[rk] = si[S_FRONT, j]
+    inv_area[rk] = sf[S_INV, j]
+    bbox[np.uint64(2) * rk] = si[S_BB0, j]
+    bbox[np.uint64(2) * rk + np.uint64(1)] = si[S_BB1, j]
+    r3 = np.uint64(3) * rk
+    _put3(verts, r3, si, S_I0, j)
+    _put3(edge_ab, r3, si, S_AB0, j)
+    _put3(edge_c, r3, si, S_C0, j)
+    _put3(zplane, r3, sf, S_Z0, j)
 
 
 @njit(error_model="numpy")
@@ -207,96 +344,39 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
     a row, ``edge_ab``, ``edge_c``, ``zplane`` and ``verts`` three.
     """
     counts[:] = 0
-    r = np.uint64(0)  # unsigned, as the vertex indices: no code at each store for an index counting from the end
-    r2 = np.uint64(0)  # 2 r: the row's first entry in ``bbox``
-    r3 = np.uint64(0)  # 3 r: in ``verts``, ``edge_ab``, ``edge_c`` and ``zplane``
-    # Loop invariants read once: LLVM reloads rect each time (a store to the rows might change it).
+    if xy_fixed.shape[0] == 0:
+        return np.int64(0)  # no vertex: every triangle is skipped
+    n = skip.shape[0]
+    si = stack_empty_2d(S_INTS, BLOCK, np.int64)
+    sf = stack_empty_2d(S_FLOATS, BLOCK, np.float64)
+    kept = stack_empty(BLOCK, np.uint64)
     lo_bias = ONE - 1 - HALF - reach
     hi_bias = reach - HALF
     rx0, ry0, rx1, ry1 = np.int64(rect[0]), np.int64(rect[1]), np.int64(rect[2]) - 1, np.int64(rect[3]) - 1
-    for t in range(skip.shape[0]):
-        t3 = np.uint64(3 * t)
-        if skip[t]:
-            continue
-        # Unsigned, for the indices were checked (kernels.vertex.classify): no code at each
-        # gather for a negative index counting from the end (5 % of setup's time).
-        i0 = np.uint64(triangles[t3])
-        i1 = np.uint64(triangles[t3 + np.uint64(1)])
-        i2 = np.uint64(triangles[t3 + np.uint64(2)])
-        x0, y0 = _unpair(xy_fixed[i0])
-        x1, y1 = _unpair(xy_fixed[i1])
-        x2, y2 = _unpair(xy_fixed[i2])
-        x_max = max(x0, x1, x2)
-        y_max = max(y0, y1, y2)
-        if max(x_max, y_max) >= FIXED_LIMIT:
-            continue  # a window position that is none (not finite)
-        # Pixels whose centres (or samples, within reach of them) may be inside:
-        # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
-        bx0 = max((min(x0, x1, x2) + lo_bias) >> SUBPIXEL_BITS, rx0)
-        by0 = max((min(y0, y1, y2) + lo_bias) >> SUBPIXEL_BITS, ry0)
-        bx1 = min((x_max + hi_bias) >> SUBPIXEL_BITS, rx1)
-        by1 = min((y_max + hi_bias) >> SUBPIXEL_BITS, ry1)
-        if bx0 > bx1 or by0 > by1:
-            continue  # no pixel centre in reach: most triangles of a dense mesh end here
-        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-        if area == 0:
-            continue
-        is_front = (area > 0) == front_ccw
-        if cull == CULL_BOTH or (cull == CULL_BACK and not is_front) or (cull == CULL_FRONT and is_front):
-            continue
-        if area < 0:  # make it counter-clockwise; attributes follow the vertices
-            i1, i2 = i2, i1
-            x1, x2 = x2, x1
-            y1, y2 = y2, y1
-            area = -area
-        a0, b0, c0 = _edge_coefficients(x1, y1, x2, y2)  # opposite vertex 0: lambda_0
-        a1, b1, c1 = _edge_coefficients(x2, y2, x0, y0)  # opposite vertex 1: lambda_1
-        a2, b2, c2 = _edge_coefficients(x0, y0, x1, y1)  # opposite vertex 2: lambda_2
-        # A small box whose centres the triangle misses gets no row, but without a branch: the
-        # row is written anyway and r advances only if kept.  A branch here was mispredicted
-        # often enough to cost more than writing the row (docs/benchmarks.md, session 5).
-        # With samples off the centre (reach) every row is kept: the test is skipped, a branch the
-        # same way for the whole draw.
-        keep = np.int64(1)
+    cull64 = np.int64(cull)
+    width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
+    r = np.uint64(0)  # unsigned, as the vertex indices: no code at each store for an index counting from the end
+    for first in range(0, n, BLOCK):
+        nb = min(BLOCK, n - first)
         if reach == 0:
-            keep = np.int64(((bx1 - bx0 + 1) * (by1 - by0 + 1) > COVER_TEST_PIXELS)
-                            | _covers_a_centre(a0, b0, c0, a1, b1, c1, a2, b2, c2, bx0, by0, bx1, by1))
-        front[r] = is_front
-        bbox[r2] = _pair(bx0, by0)
-        bbox[r2 + np.uint64(1)] = _pair(bx1, by1)
-        count_tiles(bx0, by0, bx1, by1, tiles_x, counts, keep)
-        verts[r3] = i0
-        verts[r3 + np.uint64(1)] = i1
-        verts[r3 + np.uint64(2)] = i2
-        _store_edge(a0, b0, c0, edge_ab, edge_c, r3, 0)
-        _store_edge(a1, b1, c1, edge_ab, edge_c, r3, 1)
-        _store_edge(a2, b2, c2, edge_ab, edge_c, r3, 2)
-        inv_area[r] = 1.0 / area
-        # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
-        # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
-        # float64, so that extreme depth ranges keep what float32 storage allows.
-        # A sliver that snapping widened keeps the snapped positions: its unsnapped plane is ill-conditioned.
-        p0, p1, p2 = i0 * np.uint64(4), i1 * np.uint64(4), i2 * np.uint64(4)  # x, y, z, 1/w a vertex
-        fx0 = pos_window[p0]
-        fy0 = pos_window[p0 + np.uint64(1)]
-        fx1 = pos_window[p1]
-        fy1 = pos_window[p1 + np.uint64(1)]
-        fx2 = pos_window[p2]
-        fy2 = pos_window[p2 + np.uint64(1)]
-        fa = (fx1 - fx0) * (fy2 - fy0) - (fx2 - fx0) * (fy1 - fy0)
-        if abs(fa) * (ONE * ONE) < 0.5 * area:
-            fx0, fy0, fx1, fy1, fx2, fy2 = x0 / ONE, y0 / ONE, x1 / ONE, y1 / ONE, x2 / ONE, y2 / ONE
-            fa = area / (ONE * ONE)
-        z = np.uint64(2)
-        _plane(pos_window[p0 + z], pos_window[p1 + z], pos_window[p2 + z], fx0, fy0, fx1, fy1, fx2, fy2,
-               1.0 / fa, zplane, r3)
-        if flat:
-            width = attrs.shape[1] // 2 if two_side else attrs.shape[1]
-            off = width if (two_side and not is_front) else 0
-            flat_color[r] = _flat_color(attrs, provoking[t], off, width, secondary)
-        r += np.uint64(keep)
-        r2 += np.uint64(2 * keep)
-        r3 += np.uint64(3 * keep)
+            _set_up_block(np.uint64(first), nb, triangles, skip, xy_fixed, pos_window, lo_bias, hi_bias, rx0, ry0,
+                          rx1, ry1, cull64, front_ccw, True, si, sf)
+        else:
+            _set_up_block(np.uint64(first), nb, triangles, skip, xy_fixed, pos_window, lo_bias, hi_bias, rx0, ry0,
+                          rx1, ry1, cull64, front_ccw, False, si, sf)
+        m = _kept(si, nb, kept)
+        # Scalar: one loop over the kept rows with all their stores was faster than one vectorised loop
+        # per output array (gathers from the scratch, scatters into the rows).
+        for k in range(m):
+            j = kept[k]
+            _copy_row(si, sf, j, r + k, front, bbox, edge_ab, edge_c, zplane, inv_area, verts)
+            bx0, by0 = _unpair(si[S_BB0, j])
+            bx1, by1 = _unpair(si[S_BB1, j])
+            count_tiles(bx0, by0, bx1, by1, tiles_x, counts, 1)
+            if flat:
+                off = width if (two_side and si[S_FRONT, j] == 0) else 0
+                flat_color[r + k] = _flat_color(attrs, provoking[np.uint64(first) + j], off, width, secondary)
+        r += m
     return np.int64(r)
 
 

@@ -247,3 +247,79 @@ def test_edge_rows_follow_the_fill_rule_on_far_and_axis_aligned_edges():
         setup_kernel.setup(tris, tris[:, 0].copy(), np.zeros(n, np.uint8), xy, pos[:, :3].copy(),
                            np.zeros((v, 4), np.float32), False, False, rect, 0, setup_kernel.CULL_NONE, True, False,
                            tiles_x, *out.values())
+
+
+def test_setup_blocks_all_kept_all_dropped_and_partial_give_the_rows_in_order():
+    """Setup works BLOCK triangles at a time: a block it keeps whole, one it drops whole (outside the
+    rect, no area, no centre covered, skipped with an index that must not be read), one of each in turn,
+    and a last block cut short, in one chunk and in chunks that start inside blocks: the rows are those
+    first principles give, dense and in submission order, and the tiles counted are theirs."""
+    from kernels import setup as setup_kernel
+
+    block = setup_kernel.BLOCK
+    rng = np.random.default_rng(21)
+
+    def triangles(kind, n):
+        """n triangles (3 vertices each) in window coordinates of a 64x64 rect: 'kept' or 'dropped'."""
+        c = rng.uniform(8, 56, (n, 1, 2))
+        if kind == "kept":  # a few pixels wide, either winding
+            kept = c + np.array([[-5.0, -4.0], [6.0, -3.0], [0.0, 6.0]]) + rng.uniform(-1, 1, (n, 3, 2))
+            flip = rng.random(n) < 0.5
+            kept[flip] = kept[flip][:, ::-1]
+            return kept
+        way = np.arange(n) % 3
+        out = c + rng.uniform(-6, 6, (n, 3, 2))
+        out[way == 0] += 200.0  # outside the rect
+        out[way == 1, 2] = out[way == 1, 0]  # no area
+        # inside one pixel, away from its centre: covers no centre
+        out[way == 2] = np.floor(c[way == 2]) + np.array([[0.05, 0.05], [0.3, 0.05], [0.05, 0.3]])
+        return out
+
+    parts = [triangles("kept", block), triangles("dropped", block)]
+    both = np.empty((block, 3, 2))
+    both[0::2], both[1::2] = triangles("kept", block // 2), triangles("dropped", block // 2)
+    parts.append(both)
+    tail = block // 2 + 5
+    parts.append(np.where(rng.random((tail, 1, 1)) < 0.5, triangles("kept", tail), triangles("dropped", tail)))
+    xy_window = np.concatenate(parts)
+    n = len(xy_window)
+    pos = np.zeros((3 * n, 4))
+    pos[:, :2] = xy_window.reshape(-1, 2)
+    pos[:, 2] = rng.uniform(0, 1, 3 * n)
+    pos[:, 3] = 1.0
+    xy = np.empty((3 * n, 2), np.int32)
+    setup_kernel.snap(pos, xy)
+    tris = np.arange(3 * n, dtype=np.int64).reshape(n, 3)
+    skip = np.zeros(n, np.uint8)
+    skipped = np.r_[block + 3:block + 9, 2 * block + 1:3 * block:8]  # in the dropped block and the mixed one
+    skip[skipped] = 1
+    given = tris.copy()
+    given[skipped] = 10**9  # a skipped triangle's indices are never read
+    rect = np.array([0, 0, 64, 64], np.int64)
+    want, want_box = _expected(pos, tris, rect, None, True)
+    want_rows = np.flatnonzero(~np.isin(want, skipped))
+    want, want_box = want[want_rows], want_box[want_rows]
+    assert block <= len(want) < n - block  # the dropped block dropped, the kept one kept
+    assert set(range(block)) <= set(want) and not set(range(block, 2 * block)) & set(want)
+    tiles_x = 2
+    for chunks in (1, 3):
+        out = dict(chunk_rows=np.zeros(chunks, np.int64), tile_counts=np.zeros((chunks, 4), np.int64),
+                   front=np.zeros(n, np.uint8), bbox=np.zeros((n, 4), np.int32), edge_ab=np.zeros((n, 6), np.int32),
+                   edge_c=np.zeros((n, 3), np.int64), zplane=np.zeros((n, 3)), inv_area=np.zeros(n),
+                   verts=np.zeros((n, 3), np.int32), flat_color=np.zeros(n, np.uint32))
+        setup_kernel.setup(given, given[:, 0].copy(), skip, xy, pos, np.zeros((3 * n, 4), np.float32), False, False,
+                           rect, 0, setup_kernel.CULL_NONE, True, False, tiles_x, *out.values())
+        rows = np.concatenate([np.arange(n * c // chunks, n * c // chunks + out["chunk_rows"][c])
+                               for c in range(chunks)])
+        np.testing.assert_array_equal(out["verts"][rows].min(axis=1) // 3, want)
+        np.testing.assert_array_equal(out["bbox"][rows], want_box)
+        tile = (want_box[:, 1] // TILE) * tiles_x + want_box[:, 0] // TILE  # boxes of a few pixels: mostly one tile
+        one = (want_box[:, 0] // TILE == want_box[:, 2] // TILE) & (want_box[:, 1] // TILE == want_box[:, 3] // TILE)
+        assert one.all()
+        np.testing.assert_array_equal(out["tile_counts"].sum(axis=0), np.bincount(tile, minlength=4))
+    # No vertex at all: every triangle is skipped, and none gets a row.
+    out["chunk_rows"][:] = 7
+    setup_kernel.setup(given, given[:, 0].copy(), np.ones(n, np.uint8), np.zeros((0, 2), np.int32), np.zeros((0, 4)),
+                       np.zeros((0, 4), np.float32), False, False, rect, 0, setup_kernel.CULL_NONE, True, False,
+                       tiles_x, *out.values())
+    assert not out["chunk_rows"].any() and not out["tile_counts"].any()
