@@ -680,6 +680,9 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         tx = tile - ty * tiles_x
         ctile = borrowed(color[ty, tx])
         dtile = borrowed(depth[ty, tx])
+        # The lighting arrays without a reference count, once a tile: the pieces not inlined (the
+        # pixel walk, the Phong flush) would incref and decref each at every call.
+        lights_t, material_t, model_t, cm_t = borrowed(lights), borrowed(material), borrowed(model), borrowed(cm)
         # A pending clear (raster.framebuffer.take_clear), applied while the tile is in cache.
         if clear_bits & 1:
             ctile[:] = clear_color
@@ -778,7 +781,7 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                 if key & K.PHONG or whole <= STAMP_PIXELS:
                     _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
-                                    side, lights, material, model, cm, queue, qpix, pts, col)
+                                    side, lights_t, material_t, model_t, cm_t, queue, qpix, pts, col)
                 else:
                     _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                   za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat)
@@ -839,17 +842,18 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                         continue
                     if key & K.TEXTURE:
                         _texture_stage(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, tex, flat, side,
-                                       lights, material, model, cm, texels, levels, tparams, env_color, tex_alpha)
+                                       lights_t, material_t, model_t, cm_t, texels, levels, tparams, env_color,
+                                       tex_alpha)
                     elif key & K.PHONG:
                         for k in range(BLOCK_PIXELS):
                             if mask[k]:
                                 _enqueue_phong(key, attr_t, w1[k], w2[k], base + k, side, queue, qpix, pts, col,
-                                               ctile, lights, material, model, cm)
+                                               ctile, lights_t, material_t, model_t, cm_t)
                     else:
                         _color_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, flat)
         if key & K.PHONG and not (key & K.TEXTURE):
             if queue[0] > 0:
-                _flush_stage(key, ctile, queue, qpix, pts, col, lights, material, model, cm)
+                _flush_stage(key, ctile, queue, qpix, pts, col, lights_t, material_t, model_t, cm_t)
 
 
 @njit(cache=True)
