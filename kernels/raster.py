@@ -18,7 +18,7 @@ from numba.extending import overload
 
 from . import key as K
 from .depth import depth_pass
-from .layout import BLOCK, BLOCKS_PER_TILE, TILE
+from .layout import BLOCK, BLOCKS_PER_TILE, TILE, TILE_PIXELS
 from . import texture as T
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
                        POINTS, shade_points)
@@ -310,6 +310,46 @@ def _enqueue_phong(key, attr, v1, v2, p, side, queue, qpix, pts, col, ctile, lig
     queue[0] = n + 1
 
 
+# Phong fragments are lit once per pixel, the visible one: a fragment that passes the depth test
+# records its triangle's row in the tile's ``vis_tri`` and its barycentrics in ``vis_bary``, over
+# whatever an earlier one recorded there, and at the end of the tile each recorded pixel is
+# queued and lit.  There is no blending, so the last fragment to pass is the pixel's colour, as
+# when each was lit at once, and each is lit by the same arithmetic from the same inputs: the
+# bits are the same.  A fragment hidden by a later one is no longer lit.
+NO_TRIANGLE = -1
+
+
+@njit(forceinline=True, error_model="numpy")
+def _keep_visible(vis_tri, vis_bary, p, t, v1, v2):
+    """Record tile pixel ``p``'s fragment of setup row ``t`` at barycentrics (v1, v2)."""
+    vis_tri[p] = t
+    vis_bary[0, p] = v1
+    vis_bary[1, p] = v2
+
+
+@njit(forceinline=True, error_model="numpy")
+def _shade_visible(key, ctile, vis_tri, vis_bary, verts, front, two_side, attrs, width, attr, queue, qpix, pts,
+                   col, lights, material, model, cm):
+    """Light the tile's recorded fragments, one per pixel, a side at a time (a change of side flushes)."""
+    for s in range(2 if two_side else 1):
+        last = NO_TRIANGLE
+        for p in range(TILE_PIXELS):
+            t = vis_tri[p]
+            if t == NO_TRIANGLE:
+                continue
+            side = 1 if (two_side and not front[t]) else 0
+            if side != s:
+                continue
+            if t != last:
+                _gather_attributes(attrs, verts[t, 0], verts[t, 1], verts[t, 2], 0, width, attr)
+                last = t
+            _enqueue_phong(key, attr, vis_bary[0, p], vis_bary[1, p], p, side, queue, qpix, pts, col, ctile,
+                           lights, material, model, cm)
+    if queue[0] > 0:
+        _flush_stage(key, ctile, queue, qpix, pts, col, lights, material, model, cm)
+
+
+
 @njit(forceinline=True, error_model="numpy")
 def _clamp01(v):
     return min(max(v, np.float32(0.0)), np.float32(1.0))
@@ -469,10 +509,12 @@ def _pixel_offset(x, y):
     return ((y >> 3) * BLOCKS_PER_TILE + (x >> 3)) * BLOCK_PIXELS + (y & 7) * BLOCK + (x & 7)
 
 
-@njit(cache=True, error_model="numpy")
+# Inlined: left to LLVM, the walk stopped being inlined into the Gouraud kernels when its arguments
+# changed (session 8: the 100k torus at 512x512 took 1.12 times as long).
+@njit(cache=True, error_model="numpy", forceinline=True)
 def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr, flat,
-                    side, lights, material, model, cm, queue, qpix, pts, col):
+                    t, vis_tri, vis_bary):
     """A triangle whose box is a few pixels (or a small Phong one): visit just those pixels, one by one.
 
     Most triangles of a dense mesh cover a pixel or none; a whole 8x8 block,
@@ -508,7 +550,7 @@ def _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b
                 if key & K.PERSPECTIVE:
                     v1, v2 = _perspective(v1, v2, q0, dq1, dq2, q1, q2)
             if key & K.PHONG:
-                _enqueue_phong(key, attr, v1, v2, p, side, queue, qpix, pts, col, ctile, lights, material, model, cm)
+                _keep_visible(vis_tri, vis_bary, p, t, v1, v2)
             else:
                 ctile[p] = _color_at(key, attr, v1, v2, flat)
 
@@ -701,6 +743,13 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         attr_t[:] = 0.0
         queue = stack_empty(2, np.int64)
         queue[:] = 0
+        vis_tri = stack_empty(TILE_PIXELS, np.int32)
+        vis_bary = stack_empty_2d(2, TILE_PIXELS, np.float32)
+        # Phong fragments lit once per pixel, at the end of the tile (_shade_visible); the textured
+        # and multisampled ones are lit where they are drawn.
+        deferred = key & K.PHONG and not (key & (K.TEXTURE | K.SAMPLES_MASK))
+        if deferred:
+            vis_tri[:] = NO_TRIANGLE
         qpix = stack_empty(POINTS, np.int64)
         pts = stack_empty(POINT_BUFFER, np.float64)
         col = stack_empty(COLOR_BUFFER, np.float64)
@@ -737,7 +786,7 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             v1 = verts[t, 1]
             v2 = verts[t, 2]
             side = 1 if (two_side and not front[t]) else 0
-            if key & (K.INTERP_COLOR | K.PHONG):
+            if key & (K.INTERP_COLOR | K.PHONG) and not deferred:
                 # Gouraud attributes are per side in attrs; Phong's are shared and the side is per pixel.
                 _gather_attributes(attrs, v0, v1, v2, side * width if not (key & K.PHONG) else 0, width, attr_t)
             if key & K.TEXTURE:
@@ -781,7 +830,7 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                 if key & K.PHONG or whole <= STAMP_PIXELS:
                     _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
-                                    side, lights_t, material_t, model_t, cm_t, queue, qpix, pts, col)
+                                    t, vis_tri, vis_bary)
                 else:
                     _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                   za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat)
@@ -847,13 +896,12 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
                     elif key & K.PHONG:
                         for k in range(BLOCK_PIXELS):
                             if mask[k]:
-                                _enqueue_phong(key, attr_t, w1[k], w2[k], base + k, side, queue, qpix, pts, col,
-                                               ctile, lights_t, material_t, model_t, cm_t)
+                                _keep_visible(vis_tri, vis_bary, base + k, t, w1[k], w2[k])
                     else:
                         _color_block(key, ctile[base:base + BLOCK_PIXELS], mask, w1, w2, attr_t, flat)
-        if key & K.PHONG and not (key & K.TEXTURE):
-            if queue[0] > 0:
-                _flush_stage(key, ctile, queue, qpix, pts, col, lights_t, material_t, model_t, cm_t)
+        if deferred:
+            _shade_visible(key, ctile, vis_tri, vis_bary, verts, front, two_side, attrs, width, attr_t, queue, qpix,
+                           pts, col, lights_t, material_t, model_t, cm_t)
 
 
 @njit(cache=True)
