@@ -86,7 +86,8 @@ def test_transform_gives_the_scalar_arithmetic_bits_for_every_vertex(n, projecti
     vertex.clip_positions(pos, eye_from_object, clip_from_eye, kernel_clip)
     assert kernel_clip.tobytes() == pos_clip.tobytes()
     finite = np.isfinite(pos_clip).all(axis=1)
-    np.testing.assert_array_equal(codes[finite], clip.outcodes(pos_clip[finite], GUARD))
+    with np.errstate(over="ignore"):  # guard * w overflows to inf for the huge positions, as in the kernel
+        np.testing.assert_array_equal(codes[finite], clip.outcodes(pos_clip[finite], GUARD))
     assert (codes[~finite] & vertex.NONFINITE).all()
 
 
