@@ -349,7 +349,6 @@ def _shade_visible(key, ctile, vis_tri, vis_bary, verts, front, two_side, attrs,
         _flush_stage(key, ctile, queue, qpix, pts, col, lights, material, model, cm)
 
 
-
 @njit(forceinline=True, error_model="numpy")
 def _clamp01(v):
     return min(max(v, np.float32(0.0)), np.float32(1.0))
@@ -722,8 +721,8 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
         tx = tile - ty * tiles_x
         ctile = borrowed(color[ty, tx])
         dtile = borrowed(depth[ty, tx])
-        # The lighting arrays without a reference count, once a tile: the pieces not inlined (the
-        # pixel walk, the Phong flush) would incref and decref each at every call.
+        # The lighting arrays without a reference count, once a tile: a piece not inlined (the Phong
+        # flush) would incref and decref each at every call.
         lights_t, material_t, model_t, cm_t = borrowed(lights), borrowed(material), borrowed(model), borrowed(cm)
         # A pending clear (raster.framebuffer.take_clear), applied while the tile is in cache.
         if clear_bits & 1:
