@@ -23,7 +23,7 @@ from numba import njit, prange
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, L_POS, MODEL_LOCAL_VIEWER, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX,
                        P_PY, P_PZ, POINT_BUFFER, POINTS, shade_points)
 from .prefetch import prefetch
-from .setup import snap_to_fixed
+from .setup import _pair, snap_to_fixed
 from .stack import stack_empty
 
 LEFT, RIGHT, BOTTOM, TOP, NEAR, FAR = 1, 2, 4, 8, 16, 32
@@ -112,12 +112,6 @@ def _clip_position(pos_object, i, eye_from_object, clip_from_eye):
     return _times(_entries(clip_from_eye), ex, ey, ez, ew)
 
 
-@njit(forceinline=True, error_model="numpy")
-def _fixed_pair(wx, wy):
-    """Window x, y snapped (``snap_to_fixed``), as the int64 whose bytes are the int32 pair (x first)."""
-    return (np.int64(snap_to_fixed(wx)) & 0xFFFFFFFF) | (np.int64(snap_to_fixed(wy)) << 32)
-
-
 # How far ahead classify asks for the triangles it reads (kernels.prefetch): read in order, but
 # last touched a frame ago (docs/benchmarks.md, session 6).  The transform's vectorised loop gains
 # nothing from asking (500k vertices, one thread: 4.1 ms without, 5.6 ms asking 128 ahead).
@@ -149,7 +143,7 @@ def _transform_block(src, eye, clip, window, gx, gy, dst, xy, codes):
         dst[k + np.uint64(1)] = wy
         dst[k + np.uint64(2)] = wz
         dst[k + np.uint64(3)] = q
-        xy[i] = _fixed_pair(wx, wy)
+        xy[i] = _pair(np.int64(snap_to_fixed(wx)), np.int64(snap_to_fixed(wy)))  # setup's int32 pair as one int64
 
 
 @njit(forceinline=True, error_model="numpy")
