@@ -23,6 +23,7 @@ from . import texture as T
 from .lighting import (COLOR_BUFFER, COLOR_PLANES, OUT_BUFFER, P_NX, P_NY, P_NZ, P_PX, P_PY, P_PZ, POINT_BUFFER,
                        POINTS, shade_points)
 from .prefetch import prefetch
+from .setup import BOX_CUT, FRONT_FACING
 from .shade import pack
 from .stack import borrowed, stack_empty, stack_empty_2d
 
@@ -337,7 +338,7 @@ def _shade_visible(key, ctile, vis_tri, vis_bary, verts, front, two_side, attrs,
             t = vis_tri[p]
             if t == NO_TRIANGLE:
                 continue
-            side = 1 if (two_side and not front[t]) else 0
+            side = 1 if (two_side and not (front[t] & FRONT_FACING)) else 0
             if side != s:
                 continue
             if t != last:
@@ -581,6 +582,10 @@ def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1,
     the block's corner, depth and barycentrics as float32 planes from it,
     so a triangle gives the same bits whichever path draws it.  A stamp's 16
     lanes are tested, depth-tested, coloured and written back with selects.
+    Its lanes outside the box are not tested against the box: the stamps take
+    only triangles whose box is whole (not cut by the draw rect, ``BOX_CUT``),
+    and no pixel centre outside that box is inside the triangle (raster kernel
+    alone, 100k torus at 1920x1080, one thread: 0.95 of its time with the test).
     """
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
     fa0, fa1, fa2, fb0, fb1, fb2, zx, zy, l1x, l1y, l2x, l2y = _stamp_steps(a0, a1, a2, b0, b1, b2, za, zb, la1, lb1,
@@ -628,7 +633,6 @@ def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1,
                     dj = np.float64(j)
                     inside = ((fe0 + fa0 * di + fb0 * dj >= 0.0) & (fe1 + fa1 * di + fb1 * dj >= 0.0)
                               & (fe2 + fa2 * di + fb2 * dj >= 0.0))
-                    inside = inside & (di >= lo_x) & (di <= hi_x) & (dj >= lo_y) & (dj <= hi_y)
                     z = min(max(z0 + zx * fi + zy * fj, np.float32(0.0)), np.float32(1.0))
                     stored = dst[k]
                     ok = inside & depth_pass(func, z, stored) if key & K.DEPTH_TEST else inside
@@ -784,7 +788,7 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             v0 = verts[t, 0]
             v1 = verts[t, 1]
             v2 = verts[t, 2]
-            side = 1 if (two_side and not front[t]) else 0
+            side = 1 if (two_side and not (front[t] & FRONT_FACING)) else 0
             if key & (K.INTERP_COLOR | K.PHONG) and not deferred:
                 # Gouraud attributes are per side in attrs; Phong's are shared and the side is per pixel.
                 _gather_attributes(attrs, v0, v1, v2, side * width if not (key & K.PHONG) else 0, width, attr_t)
@@ -824,9 +828,11 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             # for every small Phong triangle; 2x8 stamps for the other small ones; 8x8 blocks for the
             # rest, and for every textured triangle.  Stamps and blocks give the same bits.
             box = (x1 - x0 + 1) * (y1 - y0 + 1)
-            if not (key & K.TEXTURE) and box <= SMALL_TRIANGLE_PIXELS:
-                whole = (bbox[t, 2] - bbox[t, 0] + 1) * (bbox[t, 3] - bbox[t, 1] + 1)
-                if key & K.PHONG or whole <= STAMP_PIXELS:
+            whole = (bbox[t, 2] - bbox[t, 0] + 1) * (bbox[t, 3] - bbox[t, 1] + 1)
+            small = key & K.PHONG or whole <= STAMP_PIXELS
+            # (A triangle the draw rect cuts needs its box tested: the walk and the blocks do, the stamps not.)
+            if not (key & K.TEXTURE) and box <= SMALL_TRIANGLE_PIXELS and (small or not (front[t] & BOX_CUT)):
+                if small:
                     _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
                                     t, vis_tri, vis_bary)

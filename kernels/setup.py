@@ -38,6 +38,9 @@ ONE = 1 << SUBPIXEL_BITS
 HALF = ONE >> 1
 
 CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
+# A row's ``front`` bits: the triangle faces the viewer; its pixel box was cut by the draw rectangle (the
+# raster kernel's stamps test the box only for those, sending them to the blocks, which do).
+FRONT_FACING, BOX_CUT = 1, 2
 
 
 # A snapped coordinate this large is no position (window coordinates stay within +-2**16 pixels,
@@ -233,10 +236,15 @@ def _set_up_block(first, nb, triangles, skip, xy_fixed, pos_window, lo_bias, hi_
         finite = max(x_max, y_max) < FIXED_LIMIT  # else a window position that is none
         # Pixels whose centres (or samples, within reach of them) may be inside:
         # ceil((min - 128 - reach) / 256) .. floor((max - 128 + reach) / 256).
-        bx0 = max((min(x0, x1, x2) + lo_bias) >> SUBPIXEL_BITS, rx0)
-        by0 = max((min(y0, y1, y2) + lo_bias) >> SUBPIXEL_BITS, ry0)
-        bx1 = min((x_max + hi_bias) >> SUBPIXEL_BITS, rx1)
-        by1 = min((y_max + hi_bias) >> SUBPIXEL_BITS, ry1)
+        nx0 = (min(x0, x1, x2) + lo_bias) >> SUBPIXEL_BITS
+        ny0 = (min(y0, y1, y2) + lo_bias) >> SUBPIXEL_BITS
+        nx1 = (x_max + hi_bias) >> SUBPIXEL_BITS
+        ny1 = (y_max + hi_bias) >> SUBPIXEL_BITS
+        bx0 = max(nx0, rx0)
+        by0 = max(ny0, ry0)
+        bx1 = min(nx1, rx1)
+        by1 = min(ny1, ry1)
+        cut = (nx0 < rx0) | (ny0 < ry0) | (nx1 > rx1) | (ny1 > ry1)
         # An empty box (no pixel centre in reach) is where most triangles of a dense mesh end.
         in_reach = (bx0 <= bx1) & (by0 <= by1)
         area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
@@ -268,7 +276,7 @@ def _set_up_block(first, nb, triangles, skip, xy_fixed, pos_window, lo_bias, hi_
         si[S_C0, j] = c0
         si[S_C1, j] = c1
         si[S_C2, j] = c2
-        si[S_FRONT, j] = is_front
+        si[S_FRONT, j] = np.int64(is_front) * FRONT_FACING | np.int64(cut) * BOX_CUT
         sf[S_INV, j] = 1.0 / area
         # The depth plane goes through the unsnapped positions, as llvmpipe's does: snapping moves a
         # vertex by up to 1/512 pixel, which on a steep plane is many steps of a 24-bit depth buffer.
@@ -374,7 +382,7 @@ def _setup_chunk(triangles, provoking, skip, xy_fixed, pos_window, attrs, two_si
             bx1, by1 = _unpair(si[S_BB1, j])
             count_tiles(bx0, by0, bx1, by1, tiles_x, counts, 1)
             if flat:
-                off = width if (two_side and si[S_FRONT, j] == 0) else 0
+                off = width if (two_side and not (si[S_FRONT, j] & FRONT_FACING)) else 0
                 flat_color[r + k] = _flat_color(attrs, provoking[np.uint64(first) + j], off, width, secondary)
         r += m
     return np.int64(r)

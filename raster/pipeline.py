@@ -63,7 +63,7 @@ class Setup(NamedTuple):
 
     chunk_rows: np.ndarray  # (C,) int64 rows written per chunk
     tile_counts: np.ndarray  # (C, tiles) int64 rows of chunk c touching tile k
-    front: np.ndarray  # (T,) uint8: front-facing
+    front: np.ndarray  # (T,) uint8 bits: front-facing, box cut by the draw rect (kernels.setup.FRONT_FACING, BOX_CUT)
     bbox: np.ndarray  # (T, 4) int32 pixel box x0, y0, x1, y1 (inclusive), clipped to the draw rect
     edge_ab: np.ndarray  # (T, 6) int32 A, B of the three edge functions, fixed-point units
     edge_c: np.ndarray  # (T, 3) int64 their values at the centre of pixel (0, 0)
