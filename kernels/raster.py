@@ -828,18 +828,17 @@ def raster_tiles(key, tiles, tile_start, tile_tris, tiles_x, bbox, edge_ab, edge
             # for every small Phong triangle; 2x8 stamps for the other small ones; 8x8 blocks for the
             # rest, and for every textured triangle.  Stamps and blocks give the same bits.
             box = (x1 - x0 + 1) * (y1 - y0 + 1)
-            whole = (bbox[t, 2] - bbox[t, 0] + 1) * (bbox[t, 3] - bbox[t, 1] + 1)
-            small = key & K.PHONG or whole <= STAMP_PIXELS
-            # (A triangle the draw rect cuts needs its box tested: the walk and the blocks do, the stamps not.)
-            if not (key & K.TEXTURE) and box <= SMALL_TRIANGLE_PIXELS and (small or not (front[t] & BOX_CUT)):
-                if small:
+            if not (key & K.TEXTURE) and box <= SMALL_TRIANGLE_PIXELS:
+                whole = (bbox[t, 2] - bbox[t, 0] + 1) * (bbox[t, 3] - bbox[t, 1] + 1)
+                if key & K.PHONG or whole <= STAMP_PIXELS:
                     _small_triangle(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                     za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat,
                                     t, vis_tri, vis_bary)
-                else:
+                    continue
+                if not (front[t] & BOX_CUT):  # the stamps test no box: one the draw rect cut takes the blocks
                     _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1, c1, a2, b2, c2,
                                   za, zb, zc, la1, lb1, lc1, la2, lb2, lc2, q0, dq1, dq2, q1, q2, attr_t, flat)
-                continue
+                    continue
             # An edge's largest and smallest values over a block are at the corners its gradient
             # points to and away from.
             m0 = max(a0, 0) * (BLOCK - 1) + max(b0, 0) * (BLOCK - 1)
