@@ -584,8 +584,9 @@ def _small_stamps(key, ctile, dtile, ox, oy, x0, y0, x1, y1, a0, b0, c0, a1, b1,
     lanes are tested, depth-tested, coloured and written back with selects.
     Its lanes outside the box are not tested against the box: the stamps take
     only triangles whose box is whole (not cut by the draw rect, ``BOX_CUT``),
-    and no pixel centre outside that box is inside the triangle (raster kernel
-    alone, 100k torus at 1920x1080, one thread: 0.95 of its time with the test).
+    and no pixel centre outside that box is inside the triangle (without the
+    test the raster kernel alone took 0.95-0.96 of its time: 100k torus at
+    1920x1080, one thread).
     """
     func = (key >> K.DEPTH_FUNC_SHIFT) & 7
     fa0, fa1, fa2, fb0, fb1, fb2, zx, zy, l1x, l1y, l2x, l2y = _stamp_steps(a0, a1, a2, b0, b1, b2, za, zb, la1, lb1,

@@ -39,7 +39,7 @@ HALF = ONE >> 1
 
 CULL_NONE, CULL_BACK, CULL_FRONT, CULL_BOTH = 0, 1, 2, 3
 # A row's ``front`` bits: the triangle faces the viewer; its pixel box was cut by the draw rectangle (the
-# raster kernel's stamps test the box only for those, sending them to the blocks, which do).
+# raster kernel's stamps test no box, so it sends those rows to the blocks, which do).
 FRONT_FACING, BOX_CUT = 1, 2
 
 
